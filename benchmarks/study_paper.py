@@ -5,10 +5,6 @@ the cases per minute, the mean set-up and time-loop seconds of a case, and the s
 workers. Each run starts from an empty output folder. One case runs first in this process to fill
 numba's cache, and is not counted.
 
-The study needs the coupled solver on the Hongyancun bridge. Until `wvb.simulate` runs it, the
-benchmark says so and measures a stand-in: the same grid, train and wind with the bridge replaced
-by a rigid track of the bridge's length (720 m), labelled as such.
-
     .venv/bin/python benchmarks/study_paper.py [--seeds N] [--workers 1 2]
 """
 
@@ -29,29 +25,24 @@ from wvb.study.cases import load_plan, sweep_cases
 from wvb.study.execute import run_case
 
 STUDY = builtin_study_dir() / "hongyancun-paper.toml"
-STAND_IN = '[set]\n"bridge.model" = "rigid"\n"bridge.length" = 720.0\n'
 
 
-def study_text(seeds: int | None, stand_in: bool) -> str:
-    """The paper's study, with fewer seeds if asked, and the rigid stand-in if needed."""
+def study_text(seeds: int | None) -> str:
+    """The paper's study, with fewer seeds if asked."""
     lines = []
     for line in STUDY.read_text(encoding="utf-8").splitlines():
         if seeds is not None and line.startswith("seeds ="):
             line = f"seeds = {seeds}"
-        if stand_in and line == "[grid]":
-            lines.append(STAND_IN)
         lines.append(line)
     return "\n".join(lines) + "\n"
 
 
-def warm_up(path: Path) -> bool:
-    """Run the first case here (numba's cache); whether the study's bridge can be simulated."""
+def warm_up(path: Path) -> None:
+    """Run the first case here (numba's cache and the bridge's modal cache)."""
     case = sweep_cases(load_plan(path))[0]
     outcome = run_case(case.scenario)
     if "error" in outcome:
-        print(f"the study cannot run yet: {outcome['error']['message']}")
-        return False
-    return True
+        raise SystemExit(f"the study's first case fails: {outcome['error']['message']}")
 
 
 def measure(path: Path, workers: int) -> dict[str, float]:
@@ -78,13 +69,9 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "study.toml"
-        path.write_text(study_text(args.seeds, stand_in=False), encoding="utf-8")
-        label = "the paper's study (Hongyancun bridge, coupled solver)"
-        if not warm_up(path):
-            path.write_text(study_text(args.seeds, stand_in=True), encoding="utf-8")
-            label = "STAND-IN: the paper's grid on a rigid 720 m track (no bridge dynamics)"
-            warm_up(path)
-        print(label)
+        path.write_text(study_text(args.seeds), encoding="utf-8")
+        warm_up(path)
+        print("the paper's study (Hongyancun bridge, coupled solver)")
         first = None
         for workers in args.workers:
             m = measure(path, workers)

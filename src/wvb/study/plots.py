@@ -52,6 +52,9 @@ GROUPS = {  # file stem: (title, figures), the paper's figure where it has one
 CRITERION_OF = {f"vehicles.{key}": name for name, key in VEHICLE_CRITERIA.items()} | {
     "bridge.max_vertical_accel": "deck_vertical_accel"
 }
+OFF_SCALE = (
+    3.0  # a criterion's axis ends at this many times its limit (Q/P near lift-off is unbounded)
+)
 AXIS_LABELS = {WIND_KEY: "mean wind speed [m/s]", "train.speed_kmh": "train speed [km/h]"}
 
 
@@ -85,20 +88,43 @@ def _curves(da: xr.DataArray, x: str | None):
         yield label, xs, *stats
 
 
+def _mark_off_scale(ax, curves: list, bottom: float, top: float) -> None:
+    """End the axis at `top`; a mean above it is a triangle on the edge labelled with its value."""
+    ax.set_ylim(bottom - 0.05 * (top - bottom), top)
+    for pos, mean, color in curves:
+        for xv, yv in zip(pos, mean, strict=True):
+            if np.isfinite(yv) and yv > top:
+                ax.plot([xv], [top], marker="^", ms=7, color=color, clip_on=False)
+                ax.annotate(
+                    f"{yv:.3g}",
+                    (xv, top),
+                    xytext=(4, -10),
+                    textcoords="offset points",
+                    fontsize=7,
+                    color=color,
+                )
+
+
 def _panel(ax, ds: xr.Dataset, name: str, x: str | None) -> None:
     da = ds[name]
     numeric_x = x is not None and np.issubdtype(ds[x].dtype, np.number)
+    curves = []
     for label, xs, mean, lo, hi in _curves(da, x):
         pos = xs if numeric_x else np.arange(xs.size)
         (line,) = ax.plot(pos, mean, marker="o", ms=3, label=label or None)
         if ds.sizes["seed"] > 1:
             ax.fill_between(pos, lo, hi, color=line.get_color(), alpha=0.2, lw=0)
+        curves.append((pos, mean, line.get_color()))
     criterion = CRITERION_OF.get(name)
     limit = f"checks.{criterion}.limit"
     if criterion and limit in ds:
-        for value in np.unique(ds[limit].values[np.isfinite(ds[limit].values)]):
+        limits = np.unique(ds[limit].values[np.isfinite(ds[limit].values)])
+        for value in limits:
             ax.axhline(value, color="k", ls="--", lw=1)
         ax.plot([], [], color="k", ls="--", lw=1, label="limit")
+        finite = da.values[np.isfinite(da.values)]
+        if limits.size and finite.size and finite.max() > OFF_SCALE * limits.max():
+            _mark_off_scale(ax, curves, min(0.0, finite.min()), OFF_SCALE * limits.max())
     if x is not None and not numeric_x:
         ax.set_xticks(np.arange(ds.sizes[x]), [str(v) for v in ds[x].values])
     ax.set_ylabel(_label(name, da.attrs.get("units", "1")))
