@@ -43,6 +43,8 @@ def write_json(path: Path, data: Any) -> Path:
     return write_text(path, text)
 
 
-def write_netcdf(path: Path, dataset: xr.Dataset) -> Path:
-    """Write a Dataset as NetCDF4 (h5netcdf engine) atomically."""
-    return atomic_write(path, lambda tmp: dataset.to_netcdf(tmp, engine="h5netcdf"))
+def write_netcdf(path: Path, dataset: xr.Dataset, encoding: dict | None = None) -> Path:
+    """Write a Dataset as NetCDF4 (h5netcdf engine) atomically, with xarray's `encoding`."""
+    return atomic_write(
+        path, lambda tmp: dataset.to_netcdf(tmp, engine="h5netcdf", encoding=encoding)
+    )
