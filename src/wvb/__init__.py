@@ -9,8 +9,12 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
-from wvb._version import __version__
-from wvb.scenario import Scenario, load_scenario
+from wvb import _jit_cache
+
+_jit_cache.configure()  # before any module that compiles a kernel is imported
+
+from wvb._version import __version__  # noqa: E402
+from wvb.scenario import Scenario, load_scenario  # noqa: E402
 
 if TYPE_CHECKING:
     import xarray as xr

@@ -1,0 +1,53 @@
+"""numba's on-disk cache, in a folder named by the source of the whole package.
+
+numba checks a cached function against the modification time and size of its own file only: a
+kernel whose callee in another file has changed would be loaded stale, with the old callee's
+machine code inside. Keying the folder by a digest of every module of wvb makes any change to the
+package a fresh cache. The folder is `$WVB_CACHE_DIR/numba/<digest>` (`~/.cache/wvb` by default,
+CONTRACT); a `NUMBA_CACHE_DIR` the user has set is kept as it is. The newest few digests are kept,
+older ones removed.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import sys
+from pathlib import Path
+
+PACKAGE = Path(__file__).parent
+KEEP = 4  # [-] digest folders kept (other checkouts and versions of wvb on the same machine)
+
+
+def source_digest(root: Path = PACKAGE) -> str:
+    """A digest of every module's path and text below `root` (16 hex digits)."""
+    digest = hashlib.sha256()
+    for path in sorted(root.rglob("*.py")):
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def _prune(parent: Path, keep: int = KEEP) -> None:
+    folders = sorted(parent.iterdir(), key=lambda p: p.stat().st_mtime, reverse=True)
+    for old in folders[keep:]:
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def configure() -> None:
+    """Point numba's cache at this source's folder, before any kernel is compiled."""
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return
+    base = Path(os.environ.get("WVB_CACHE_DIR") or Path.home() / ".cache" / "wvb") / "numba"
+    folder = base / source_digest()
+    try:
+        fresh = not folder.exists()
+        folder.mkdir(parents=True, exist_ok=True)
+        if fresh:
+            _prune(base)
+    except OSError:
+        return  # not writable: numba's own default (beside the sources, or none)
+    os.environ["NUMBA_CACHE_DIR"] = str(folder)  # for worker processes too
+    if "numba" in sys.modules:  # imported before wvb: its configuration is already read
+        sys.modules["numba"].config.CACHE_DIR = str(folder)
