@@ -29,12 +29,12 @@ demo: $(STAMP)
 	@echo "results of the reference scenario in $(CURDIR)/wvb-out (open report.html)"
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src tests benchmarks
-	$(VENV)/bin/ruff format --check src tests benchmarks
+	$(VENV)/bin/ruff check src tests benchmarks docs/examples
+	$(VENV)/bin/ruff format --check src tests benchmarks docs/examples
 
 format: $(STAMP)
-	$(VENV)/bin/ruff format src tests benchmarks
-	$(VENV)/bin/ruff check --fix src tests benchmarks
+	$(VENV)/bin/ruff format src tests benchmarks docs/examples
+	$(VENV)/bin/ruff check --fix src tests benchmarks docs/examples
 
 test: $(STAMP) lint
 	$(PY) -m pytest -q
