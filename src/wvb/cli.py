@@ -160,12 +160,22 @@ _study_command(
 def check(
     scenario: Annotated[str, typer.Argument(help="A scenario TOML file or a built-in name.")],
     set_: SetOpt = None,
+    output: Annotated[
+        Path | None,
+        typer.Option("-o", "--output", help="Also write it to DIR/scenario.toml."),
+    ] = None,
     debug: DebugOpt = False,
 ) -> None:
     """Validate a scenario and print it resolved as TOML."""
     from wvb.scenario import resolved_toml
 
-    sys.stdout.write(resolved_toml(_load(scenario, set_)))
+    text = resolved_toml(_load(scenario, set_))
+    sys.stdout.write(text)
+    if output is not None:
+        from wvb.output.files import write_text
+
+        output.mkdir(parents=True, exist_ok=True)
+        write_text(output / "scenario.toml", text)
 
 
 @scenarios_app.callback()

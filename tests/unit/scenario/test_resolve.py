@@ -121,3 +121,12 @@ def test_scenario_is_frozen():
     s = load_scenario("hongyancun-ice3")
     with pytest.raises(Exception, match="frozen"):
         s.wind.mean_speed = 3.0
+
+
+def test_check_with_an_output_folder_also_writes_the_resolved_scenario(wvb_cli, tmp_path):
+    out = tmp_path / "out"
+    result = wvb_cli("check", "hongyancun-ice3", "--set", "wind.mean_speed=30", "-o", out)
+    assert result.exit_code == 0, result.stderr
+    assert (out / "scenario.toml").read_text(encoding="utf-8") == result.stdout
+    assert load_scenario(out / "scenario.toml").wind.mean_speed == 30.0
+    assert sorted(p.name for p in out.iterdir()) == ["scenario.toml"]
