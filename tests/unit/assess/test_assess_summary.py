@@ -163,6 +163,20 @@ def test_en_sliding_mean_of_the_lateral_force():
     assert case("EN") == pytest.approx(20e3, rel=1e-3)
 
 
+def test_en_sliding_mean_of_the_derailment_factor():
+    # EN 14363 judges Q/P as a 2 m sliding mean of the ratio too: a 1 m pulse of Q = 0.4 P0 on one
+    # wheel at 5 m/s (P unchanged) is 0.2 in its 2 m mean, 0.4 as GB reads it.
+    def case(code: str) -> float:
+        ds = make_results(speed=5.0, length=30.0, criteria={"code": code})
+        t_in, _ = on_bridge_times(ds)
+        pulse = plateau(ds, t_in + 2.0, t_in + 2.2, sigma=0.025)  # area 0.2 s = 1 m
+        ds["wheel_lateral_force"].values[:, 0, 0] = 0.4 * P0 * pulse
+        return summarize(refresh_indices(ds))["vehicles"][0]["max_derailment_factor"]
+
+    assert case("GB") == pytest.approx(0.4, rel=1e-3)
+    assert case("EN") == pytest.approx(0.2, rel=1e-3)
+
+
 def test_sperling_over_the_cars_time_on_the_bridge():
     ds = make_results(length=400.0)
     t = ds["time"].values
