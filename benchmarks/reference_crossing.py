@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-PEER = ROOT.parent / "shared" / "acceptance" / "cases" / "opensees_moving_loads_3d.py"
+PEER = ROOT / "benchmarks" / "peers" / "opensees_moving_loads_3d.py"  # issue 10's peer
 
 
 def simulate(coupling: str = "iterative", contact: str = "tight") -> dict:
@@ -42,8 +42,7 @@ def whole_command(out: Path) -> float:
 
 
 def peer() -> float | None:
-    if not PEER.is_file():
-        return None
+    """The peer's extrapolated crossing time [s] (None if it printed none)."""
     run = subprocess.run([sys.executable, str(PEER), "300"], capture_output=True, text=True)
     line = next((x for x in run.stdout.splitlines() if "crossing_s" in x), None)
     return None if line is None else json.loads(line)["crossing_s_extrapolated"]
