@@ -4,8 +4,8 @@ Prints the time loop's wall time (`run.wall_s`), steps per second, coupling iter
 (iterative and direct coupling, and Hertz contact), the set-up with a cold and a warm modal
 cache, the process's peak memory, the whole `wvb run` command's time, and beside it the
 extrapolated time of OpenSeesPy moving forces alone on a model of the same size
-(`../shared/acceptance/cases/opensees_moving_loads_3d.py`), as a ratio. The first run fills
-numba's cache and is not counted.
+(`benchmarks/peers/opensees_moving_loads_3d.py`, the acceptance case of issue 10), as a ratio.
+The first run fills numba's cache and is not counted.
 
     .venv/bin/python benchmarks/reference_crossing.py
 """
