@@ -11,7 +11,7 @@ from wvb.bridge.cache import RawModes, cache_key, cached_modes
 from wvb.bridge.damping import damping_ratios
 from wvb.bridge.dataset import basis_dataset
 from wvb.errors import ScenarioError
-from wvb.scenario import Scenario
+from wvb.scenario import Scenario, provenance
 from wvb.scenario.bridge import (
     HongyancunBridge,
     ModalFileBridge,
@@ -48,7 +48,7 @@ def modal_basis_dataset(scenario: Scenario) -> xr.Dataset:
     """The content of `modes.nc` (CONTRACT.md); a rigid track has no modes (ScenarioError)."""
     if isinstance(scenario.bridge, RigidBridge):
         raise ScenarioError("bridge.model: a rigid track has no modes")
-    return basis_dataset(build_modal_basis(scenario))
+    return basis_dataset(build_modal_basis(scenario)).assign_attrs(provenance(scenario))
 
 
 def deck_length(scenario: Scenario) -> float:

@@ -12,7 +12,7 @@ from wvb.bridge.basis import SHARES, ModalBasis
 from wvb.bridge.dataset import basis_dataset
 from wvb.errors import ScenarioError
 from wvb.output.files import write_netcdf
-from wvb.scenario import Scenario
+from wvb.scenario import Scenario, provenance
 from wvb.scenario.bridge import RigidBridge
 
 
@@ -43,7 +43,7 @@ def modes_command(scenario: Scenario, out_dir: Path, stdout: Console, stderr: Co
         raise ScenarioError("bridge.model: a rigid track has no modes")
     out_dir = Path(out_dir)
     basis = build_modal_basis(scenario)
-    write_netcdf(out_dir / "modes.nc", basis_dataset(basis))
+    write_netcdf(out_dir / "modes.nc", basis_dataset(basis).assign_attrs(provenance(scenario)))
     stdout.print(frequency_table(basis))
     if basis.n_mode:
         from wvb.bridge.plots import plot_mode_shapes

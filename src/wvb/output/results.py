@@ -14,9 +14,8 @@ import numpy as np
 import xarray as xr
 from numpy.typing import NDArray
 
-from wvb._version import __version__
 from wvb.assess.indices import derailment_factor, offload_factor, wheel_unloading
-from wvb.scenario import Scenario, resolved_toml
+from wvb.scenario import Scenario, provenance
 
 COMPONENTS = ("lateral", "vertical", "torsion")
 BODY_COMPONENTS = ("lateral", "vertical", "roll")
@@ -123,9 +122,7 @@ def results_dataset(
 def _attributes(scenario: Scenario, car, extent, stats: dict[str, Any], cutoff: float):
     axle = float(car.static_wheel_load.sum(axis=1).max())
     return {
-        "scenario": resolved_toml(scenario),
-        "version": __version__,
-        "seed": int(scenario.seed),
+        **provenance(scenario),
         **{k: float(v) if k != "steps" else int(v) for k, v in stats.items()},
         "bridge_length": float(extent.bridge_length),
         "speed": float(scenario.train.speed),

@@ -4,7 +4,7 @@ This package is the one place where user input is judged (ARCHITECTURE.md): ever
 it trusts the values it is given.
 """
 
-from wvb.scenario.dump import resolved_toml, scenario_dict
+from wvb.scenario.dump import provenance, resolved_toml, scenario_dict
 from wvb.scenario.load import (
     REFERENCE_SCENARIO,
     builtin_dir,
@@ -27,6 +27,7 @@ __all__ = [
     "locate",
     "parse_assignment",
     "read_toml",
+    "provenance",
     "resolved_toml",
     "scenario_dict",
     "set_dotted",

@@ -6,6 +6,7 @@ from typing import Any
 
 import tomli_w
 
+from wvb._version import __version__
 from wvb.scenario.base import Section
 from wvb.scenario.model import Scenario
 
@@ -44,3 +45,8 @@ def resolved_toml(scenario: Scenario) -> str:
     if exclusive:
         notes += ["# Left out, not in force:"] + [f"#   {line}" for line in exclusive]
     return text + ("\n" + "\n".join(notes) + "\n" if notes else "")
+
+
+def provenance(scenario: Scenario) -> dict[str, Any]:
+    """The attributes every result file carries: the resolved scenario, wvb's version, the seed."""
+    return {"scenario": resolved_toml(scenario), "version": __version__, "seed": int(scenario.seed)}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from wvb.scenario import Scenario
+from wvb.scenario import Scenario, provenance
 from wvb.solve.extent import run_extent
 from wvb.track.irregularity import TrackIrregularity, build_irregularity
 from wvb.track.spectra import COMPONENTS, spectrum
@@ -45,7 +45,7 @@ def irregularity_dataset(irr: TrackIrregularity, scenario: Scenario) -> xr.Datas
     attrs = {
         "spectrum": track.spectrum,
         "source": irr.source,
-        "seed": scenario.seed,
+        **provenance(scenario),
         "min_wavelength": track.min_wavelength,
         "max_wavelength": track.max_wavelength,
         "sampled_min_wavelength": shortest,

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from wvb.scenario import Scenario
+from wvb.scenario import Scenario, provenance
 from wvb.scenario.wind import DeckCoefficients
 from wvb.wind.deck import (
     TABLE3_EMPTY,
@@ -75,7 +75,9 @@ def scenario_wind_field(scenario: Scenario) -> WindField:
 
 def wind_field_dataset(scenario: Scenario) -> xr.Dataset:
     """The content of `wind.nc`: u and w (time, station), the targets as attributes."""
-    return field_dataset(scenario_wind_field(scenario), scenario.seed)
+    return field_dataset(scenario_wind_field(scenario), scenario.seed).assign_attrs(
+        provenance(scenario)
+    )
 
 
 def field_dataset(field: WindField, seed: int) -> xr.Dataset:
