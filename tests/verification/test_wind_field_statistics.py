@@ -106,3 +106,32 @@ def test_co_coherence_against_davenport(fields, comp, lag) -> None:
     keep = (f > 0.05) & (f < 0.3)
     target = np.exp(-WIND.coherence_decay * f[keep] * lag * 10.0 / WIND.mean_speed)
     assert np.abs(coh[keep] - target).max() < 0.1
+
+
+OTHER_SPECTRA = [("kaimal", "kaimal"), ("von-karman", "von-karman"), ("simiu", "lumley-panofsky")]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("spectrum_u, spectrum_w", OTHER_SPECTRA)
+def test_the_other_spectra_are_simulated_to_their_targets(spectrum_u, spectrum_w) -> None:
+    """Kaimal, von Karman and Lumley-Panofsky fields: Welch PSD over 0.05-4 Hz within 10 %.
+
+    4 stations 10 m apart, 8 seeds of 819.2 s. Measured scatter of the 8-seed mean: 0.012 (u),
+    0.007-0.009 (w); the assertion checks that 10 % is at least 3 such standard deviations.
+    Reached: u 0.977-0.979, w 0.995-0.997.
+    """
+    wind = WindSection(mean_speed=25.0, u_star=1.15, spectrum_u=spectrum_u, spectrum_w=spectrum_w)
+    ratios = []
+    for seed in SEEDS:
+        field = build_wind_field(wind, seed, 30.0, 65.242, DURATION)
+        row = []
+        for comp in ("u", "w"):
+            f, p = mean_psd(getattr(field, comp), field.dt, 4096)
+            keep = (f >= 0.05) & (f <= 4.0)
+            band = _band_target(field, comp, *f[keep][[0, -1]])
+            row.append(np.trapezoid(p[keep], f[keep]) / band)
+        ratios.append(row)
+    ratios = np.array(ratios)
+    mean, scatter = ratios.mean(axis=0), ratios.std(axis=0) / np.sqrt(len(SEEDS))
+    assert np.all(0.1 > 3 * scatter), f"the test cannot resolve 10 %: scatter {scatter}"
+    np.testing.assert_allclose(mean, 1.0, atol=0.1)
