@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -13,6 +14,8 @@ from wvb.vehicle.modes import body_bogie_modes
 from wvb.vehicle.parameters import PARAMETERS, load_vehicle
 
 NAMES = vehicle_names()
+# a source cites a reference key ([P], [STD], [I1998], ...) or says it is an estimate or assumption
+SOURCED = re.compile(r"\[[A-Z][\w-]*\]|estimate|assum", re.IGNORECASE)
 
 
 def test_the_library_has_the_issues_vehicles():
@@ -26,7 +29,8 @@ def test_every_entry_loads_with_units_sources_and_positive_frequencies(name):
     p = load_vehicle(name)
     assert set(p.values) == set(PARAMETERS)
     assert all(p.units[k] == PARAMETERS[k][0] for k in PARAMETERS)
-    assert all(len(p.sources[k]) > 3 for k in PARAMETERS)
+    unsourced = [k for k in PARAMETERS if not SOURCED.search(p.sources[k])]
+    assert not unsourced, f"{name}: no reference key and not marked an estimate: {unsourced}"
     assert p.aero.statement and p.aero.side_area.value > 0
     modes = body_bogie_modes(p)
     f = [m["frequency"] for m in modes]
