@@ -20,7 +20,7 @@ from wvb.scenario.bridge import (
     SimpleBeamBridge,
 )
 
-OPENSEES_VERSION = "1"  # bump when the OpenSeesPy import changes what it returns
+OPENSEES_VERSION = "2"  # bump when the OpenSeesPy import changes what it returns
 
 
 def build_modal_basis(scenario: Scenario) -> ModalBasis:

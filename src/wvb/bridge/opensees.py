@@ -112,19 +112,38 @@ def deck_geometry(ops, deck_nodes: list[int]) -> Array:
     return x
 
 
+def guard_band(k: int) -> int:
+    """Modes to ask OpenSees' default (ARPACK) solver for, to get the first k of them right.
+
+    Asked for exactly k, it can drop a member of a repeated eigenvalue at the end of its window
+    (three equal spans' torsion modes: `ops.eigen(10)` returns two of the three, 15 all three).
+    """
+    return k + max(5, k // 2)
+
+
+def _solve(ops, k: int) -> tuple[Array, str]:
+    """The first k eigenvalues, asked with the guard band, else (a small model) exactly k."""
+    error = ""
+    for ask in (guard_band(k), k):
+        ops.wipeAnalysis()  # a second ops.eigen on the same analysis fails ("no EigenSOE")
+        with _captured_output() as printed:
+            try:
+                lam = np.asarray(ops.eigen(ask), dtype=np.float64)[:k]
+            except Exception as exc:  # OpenSeesPy raises its own error type
+                lam, error = np.zeros(0), str(exc)
+        if lam.size == k and np.all(np.isfinite(lam)) and np.all(lam > 0):
+            return lam, ""
+        error = error or _one_line(printed[0])
+    return lam, error
+
+
 def _eigen(ops, n_modes: int | None, max_frequency: float | None) -> Array:
     """[rad^2/s^2] OpenSees' eigenvalues: the first n_modes, or enough to pass max_frequency."""
     k = n_modes if n_modes is not None else 20
     while True:
-        error = ""
-        with _captured_output() as printed:
-            try:
-                lam = np.asarray(ops.eigen(k), dtype=np.float64)
-            except Exception as exc:  # OpenSeesPy raises its own error type
-                lam, error = np.zeros(0), str(exc)
-        if lam.size < k or np.any(~np.isfinite(lam)) or np.any(lam <= 0):
-            said = error or _one_line(printed[0])
-            raise ScenarioError(f"bridge.script: OpenSeesPy's eigen-analysis failed ({said})")
+        lam, error = _solve(ops, k)
+        if error:
+            raise ScenarioError(f"bridge.script: OpenSeesPy's eigen-analysis failed ({error})")
         if n_modes is not None or np.sqrt(lam[-1]) / (2 * np.pi) > max_frequency:
             return lam
         k *= 2
