@@ -133,9 +133,10 @@ def _row(
             {
                 "wind_speed": speed,
                 "value": _finite(j.value),
-                "exceeded": j.exceeded,
+                "exceeded": None if j.error is not None else j.exceeded,
                 "values": [_finite(v) for v in j.values],
                 "overturned": sum(not math.isfinite(v) for v in j.values),
+                **({"error": j.error["message"]} if j.error is not None else {}),
             }
             for speed, j in sorted(known.items())
         ],

@@ -176,6 +176,11 @@ def test_critical_finds_the_known_thresholds_and_brackets(
     failed = by[(syn.FAILING_SPEED, "offload_factor")]
     assert failed["bracket"] == "failed" and failed["critical_wind_speed"] is None
     assert failed["error"]["kind"] == "simulation" and "seed=" in failed["error"]["case"]
+    # an evaluation whose cases failed is neither exceeded nor held, and says why
+    at_60 = next(e for e in failed["evaluations"] if e["wind_speed"] == 60.0)
+    assert at_60["exceeded"] is None and at_60["error"] == failed["error"]["message"]
+    held = [e for r in rows if r is not failed for e in r["evaluations"] if "error" not in e]
+    assert held and all(isinstance(e["exceeded"], bool) for e in held)
     # at 1 km/h the threshold is 25.05 m/s: exceeded at once when the range starts above it
     assert by[(1.0, "offload_factor")]["bracket"] == "inside"
     assert (out / "plots" / "safety_envelope.png").stat().st_size > 10_000
