@@ -180,6 +180,14 @@ def static_state(
         Pt, Qt = P.copy(), Q.copy()
         q1, it = problem.solve(q, Pt, Qt, lam, max_iterations)
         total += abs(it)
+        if it < 0 and lam < 1.0:
+            # Newton can stall at a kink of the contact (a flange engaging, a wheel's creep
+            # saturating as its load nears zero), where smaller steps only meet it again: try the
+            # whole force from here, past the kink
+            Pt, Qt = P.copy(), Q.copy()
+            q1, it = problem.solve(q, Pt, Qt, 1.0, max_iterations)
+            total += abs(it)
+            lam = 1.0
         if it < 0:
             step *= 0.5
             continue
