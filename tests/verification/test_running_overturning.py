@@ -119,28 +119,37 @@ def test_a_car_the_mean_wind_overturns_is_said_so_under_hertz_contact(
     assert not (tmp_path / "results.nc").exists()
 
 
-# The reference crossing's car 3 at 60 m/s under the paper's car wind (seed 1): its rails [mm]
-# (wheelsets x left z, right z, left y, right y) and its steady wind (side, lift, roll moment).
-KINKED_RAILS = 1e-3 * np.array(
-    [
+# Rails [mm] (wheelsets x left z, right z, left y, right y) of the reference crossing at 60 m/s
+# under the paper's car wind, where the load continuation stalled: seed 1's car 3 at 0.913 of the
+# force, seed 3's car 2 at 0.912; and their steady wind (side, lift, roll moment).
+KINKED_RAILS = {
+    "seed 1, car 3": [
         [-0.5496, -0.1580, 0.1478, -0.0885],
         [-1.5296, 1.6331, -2.2069, -1.9914],
         [1.4078, 0.2143, -0.8378, -1.2851],
         [0.3366, 0.5868, -0.3325, -0.1572],
-    ]
-)
+    ],
+    "seed 3, car 2": [
+        [-0.3933, 1.5266, -0.1804, -0.9693],
+        [-0.6464, 2.0144, -1.1384, -1.1810],
+        [0.7831, 0.8351, 1.7285, 2.6294],
+        [-1.4850, -2.4463, 1.9897, 3.0425],
+    ],
+}
 KINKED_WIND = np.array([253430.0, -38027.0, 41487.0])  # [N, N, N m]
 
 
-def test_tight_contact_finds_the_start_past_a_kink_of_the_contact():
-    """On these irregular rails the load continuation met a kink at 0.913 of the force (the
+@pytest.mark.parametrize("case", list(KINKED_RAILS))
+def test_tight_contact_finds_the_start_past_a_kink_of_the_contact(case):
+    """On these irregular rails the load continuation met a kink at about 0.91 of the force (the
     windward wheels near zero load, a flange engaging), where Newton stalls and smaller load
-    steps only meet it again; the whole force from there converges. The result is checked by the
-    car's statics (tol 1e-9, as above)."""
+    steps only meet it again; a larger step past it converges (seed 1: the whole force; seed 3:
+    half the rest, then on). The result is checked by the car's lateral balance (tol 1e-9, as
+    above)."""
     car = multibody_car(ICE3, "3d", "tight")
     kd = kernel_data(car, newmark_constants(7.2e-4, 0.25, 0.5), 120 / 3.6, 0.3, True)
     rails = np.zeros((4, 4, 4))
-    rails[:, :, 0] = KINKED_RAILS
+    rails[:, :, 0] = 1e-3 * np.array(KINKED_RAILS[case])
     st = static_state(kd, rails, car.wind_map @ KINKED_WIND)
     assert st.load_factor == 1.0
     assert st.Q.sum() == pytest.approx(-KINKED_WIND[0], rel=1e-9)

@@ -31,6 +31,7 @@ _FD_STEP = 1e-7  # [m, rad] or [m/s, rad/s]: central differences of the contact 
 STATIC_TOLERANCE = 1e-12  # [m, rad] Newton step below which the static state has converged
 NEWTON_ITERATIONS = 40  # per load step of the static solve
 MIN_LOAD_STEP = 1.0 / 1024  # [-] the continuation's smallest load step
+LEAPS = (1.0, 0.5, 0.25)  # [-] shares of the remaining force tried past a failed load step
 MIN_STEP = 1.0 / 64  # [-] the line search's smallest step
 CONSISTENT = 1e-12  # [-] of P0: tight contact's P and Q stand still between passes
 MAX_PASSES = 100
@@ -148,7 +149,8 @@ def static_state(
     forces at each iterate: at a high wind the windward wheels unload, the creep saturates and
     the flanges touch, and the tangent at the centred state no longer describes the car) and a
     backtracking line search. If the whole force fails from the start on the rails, the force is
-    applied by continuation from zero (load steps halved on failure, doubled on success).
+    applied by continuation from zero (load steps halved on failure, doubled on success; after a
+    failed step, the rest of the force or a share of it is tried, past a kink of the contact).
     Under tight contact P may turn negative (the wheel held on its rail); under Hertz contact a
     continuation that stalls is the car overturning: no equilibrium beyond `load_factor`.
     """
@@ -180,14 +182,20 @@ def static_state(
         Pt, Qt = P.copy(), Q.copy()
         q1, it = problem.solve(q, Pt, Qt, lam, max_iterations)
         total += abs(it)
-        if it < 0 and lam < 1.0:
+        if it < 0:
             # Newton can stall at a kink of the contact (a flange engaging, a wheel's creep
-            # saturating as its load nears zero), where smaller steps only meet it again: try the
-            # whole force from here, past the kink
-            Pt, Qt = P.copy(), Q.copy()
-            q1, it = problem.solve(q, Pt, Qt, 1.0, max_iterations)
-            total += abs(it)
-            lam = 1.0
+            # saturating as its load nears zero), where smaller steps only meet it again: try
+            # past it, the rest of the force or a share of it
+            for share in LEAPS:
+                target = done + share * (1.0 - done)
+                if target <= lam:
+                    break
+                Pt, Qt = P.copy(), Q.copy()
+                q1, it = problem.solve(q, Pt, Qt, target, max_iterations)
+                total += abs(it)
+                if it > 0:
+                    lam = target
+                    break
         if it < 0:
             step *= 0.5
             continue
