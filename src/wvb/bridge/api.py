@@ -48,7 +48,12 @@ def modal_basis_dataset(scenario: Scenario) -> xr.Dataset:
     """The content of `modes.nc` (CONTRACT.md); a rigid track has no modes (ScenarioError)."""
     if isinstance(scenario.bridge, RigidBridge):
         raise ScenarioError("bridge.model: a rigid track has no modes")
-    return basis_dataset(build_modal_basis(scenario)).assign_attrs(provenance(scenario))
+    return modes_dataset(build_modal_basis(scenario), scenario)
+
+
+def modes_dataset(basis: ModalBasis, scenario: Scenario) -> xr.Dataset:
+    """The content of `modes.nc` for the scenario's modal basis, with its provenance."""
+    return basis_dataset(basis).assign_attrs(provenance(scenario))
 
 
 def deck_length(scenario: Scenario) -> float:

@@ -7,12 +7,11 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from wvb.bridge.api import build_modal_basis
+from wvb.bridge.api import build_modal_basis, modes_dataset
 from wvb.bridge.basis import SHARES, ModalBasis
-from wvb.bridge.dataset import basis_dataset
 from wvb.errors import ScenarioError
 from wvb.output.files import write_netcdf
-from wvb.scenario import Scenario, provenance
+from wvb.scenario import Scenario
 from wvb.scenario.bridge import RigidBridge
 
 
@@ -43,7 +42,7 @@ def modes_command(scenario: Scenario, out_dir: Path, stdout: Console, stderr: Co
         raise ScenarioError("bridge.model: a rigid track has no modes")
     out_dir = Path(out_dir)
     basis = build_modal_basis(scenario)
-    write_netcdf(out_dir / "modes.nc", basis_dataset(basis).assign_attrs(provenance(scenario)))
+    write_netcdf(out_dir / "modes.nc", modes_dataset(basis, scenario))
     stdout.print(frequency_table(basis))
     if basis.n_mode:
         from wvb.bridge.plots import plot_mode_shapes

@@ -8,7 +8,7 @@ from rich.console import Console
 from rich.table import Table
 
 from wvb.output.files import write_netcdf
-from wvb.scenario import Scenario, provenance
+from wvb.scenario import Scenario
 from wvb.wind import plots
 from wvb.wind.api import field_dataset, scenario_wind_field
 
@@ -16,7 +16,7 @@ from wvb.wind.api import field_dataset, scenario_wind_field
 def wind_command(scenario: Scenario, out_dir: Path, stdout: Console, stderr: Console) -> None:
     """Write `out_dir/wind.nc` and `out_dir/plots/wind_*.png`; print the intensities."""
     field = scenario_wind_field(scenario)
-    dataset = field_dataset(field, scenario.seed).assign_attrs(provenance(scenario))
+    dataset = field_dataset(field, scenario)
     out_dir = Path(out_dir)
     written = [write_netcdf(out_dir / "wind.nc", dataset)]
     x = field.station_x

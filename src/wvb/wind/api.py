@@ -75,13 +75,11 @@ def scenario_wind_field(scenario: Scenario) -> WindField:
 
 def wind_field_dataset(scenario: Scenario) -> xr.Dataset:
     """The content of `wind.nc`: u and w (time, station), the targets as attributes."""
-    return field_dataset(scenario_wind_field(scenario), scenario.seed).assign_attrs(
-        provenance(scenario)
-    )
+    return field_dataset(scenario_wind_field(scenario), scenario)
 
 
-def field_dataset(field: WindField, seed: int) -> xr.Dataset:
-    """A WindField as the Dataset of `wind.nc` (CONTRACT.md)."""
+def field_dataset(field: WindField, scenario: Scenario) -> xr.Dataset:
+    """A WindField of the scenario as the Dataset of `wind.nc` (CONTRACT.md)."""
     model = field.model
     attrs: dict[str, object] = {
         "mean_speed": field.mean_speed,
@@ -94,7 +92,7 @@ def field_dataset(field: WindField, seed: int) -> xr.Dataset:
         "coherence_decay": model.coherence_decay,
         "method": "spectral representation, double-indexed frequencies, closed-form Cholesky "
         "factor (Cao et al. 2000), FFT; u and w independent",
-        "seed": seed,
+        **provenance(scenario),
         "spin_up": max(0.0, -float(field.time[0])),  # [s] the record before t = 0
     }
     for comp in ("u", "w"):
