@@ -63,6 +63,24 @@ def _read_netcdf(path: Path) -> dict:
         ds = xr.load_dataset(path)
     except Exception as exc:  # any reader failure: the file cannot be used
         raise _fail(path, f"cannot be read as NetCDF ({type(exc).__name__}: {exc})") from None
+    return _from_dataset(path, ds)
+
+
+def modal_file_from_dataset(ds, path: Path) -> ModalFile:
+    """Check and convert a Dataset laid out as a modal NetCDF file (`path` names it in errors)."""
+    return _assemble(path, **_from_dataset(path, ds))
+
+
+def _from_dataset(path: Path, ds) -> dict:
+    """The arrays of a modal NetCDF Dataset, by name; a layout that cannot be used is an error."""
+    try:
+        return _arrays(path, ds)
+    except (KeyError, ValueError, TypeError) as exc:  # dims or labels other than the layout's
+        raise _fail(path, f"does not have the layout of a modal file ({type(exc).__name__}: "
+                    f"{exc})") from None  # fmt: skip
+
+
+def _arrays(path: Path, ds) -> dict:
     for name in ("frequency", "shape", "station_x"):
         if name not in ds.variables:
             raise _fail(path, f"lacks '{name}'")
@@ -71,6 +89,8 @@ def _read_netcdf(path: Path) -> dict:
     unknown = [c for c in comps if c not in COMPONENTS]
     if unknown:
         raise _fail(path, f"has shape components {unknown} that are none of {list(COMPONENTS)}")
+    if len(set(comps)) < len(comps):
+        raise _fail(path, f"names a shape component twice ({comps})")
     values = {c: shape.sel(component=c).values for c in comps}
     slopes = {}
     if "slope" in ds:
@@ -151,10 +171,26 @@ def _read_csv(path: Path) -> dict:
 
 def _assemble(path: Path, frequency, damping, station_x, values, slopes, share, mass, moment,
               deck_height) -> ModalFile:  # fmt: skip
-    frequency = np.asarray(frequency, dtype=np.float64).ravel()
-    x = np.asarray(station_x, dtype=np.float64).ravel()
+    try:
+        frequency = np.asarray(frequency, dtype=np.float64).ravel()
+        x = np.asarray(station_x, dtype=np.float64).ravel()
+        values = {name: np.asarray(v, dtype=np.float64) for name, v in values.items()}
+        slopes = {name: np.asarray(v, dtype=np.float64) for name, v in slopes.items()}
+        damping, share, mass, moment = (
+            None if a is None else np.asarray(a, dtype=np.float64)
+            for a in (damping, share, mass, moment)
+        )
+    except (TypeError, ValueError) as exc:
+        raise _fail(path, f"has values that are not numbers ({exc})") from None
+    if frequency.size == 0:
+        raise _fail(path, "has no modes")
+    unknown = sorted(set(slopes) - {"lateral", "vertical"})
+    if unknown:
+        raise _fail(path, f"has slope components {unknown} that are none of lateral, vertical")
     if not values:
         raise _fail(path, "lacks 'shape' components (lateral, vertical or torsion)")
+    if not np.all(np.isfinite(x)):
+        raise _fail(path, "has stations that are not finite")
     if x.size < 2 or np.any(np.diff(x) <= 0):
         raise _fail(path, "has stations that do not rise along x")
     if not np.all(np.isfinite(frequency)) or np.any(frequency <= 0):
@@ -165,8 +201,6 @@ def _assemble(path: Path, frequency, damping, station_x, values, slopes, share, 
         d = np.asarray(damping, dtype=np.float64).ravel()
         if d.shape != frequency.shape or not np.all(np.isfinite(d)) or np.any((d < 0) | (d >= 1)):
             raise _fail(path, "has damping ratios that are not finite and in [0, 1), one per mode")
-    if not np.all(np.isfinite(x)):
-        raise _fail(path, "has stations that are not finite")
     x = x - x[0]
     shape = np.zeros((frequency.size, x.size, 6))
     for name, arr in list(values.items()) + list(slopes.items()):
@@ -184,21 +218,64 @@ def _assemble(path: Path, frequency, damping, station_x, values, slopes, share, 
         else:
             spline = si.CubicSpline(x, shape[:, :, value_dof], axis=1)
             shape[:, :, slope_dof] = sign * spline(x, 1)
+    if not np.all(np.isfinite(shape)):
+        raise _fail(path, "has slopes that are not finite")
+    _check_distinct_modes(path, frequency, shape)
     masses = None
     if mass is not None and moment is not None:
-        masses = np.column_stack([np.asarray(mass, float), np.asarray(moment, float)])
-        if masses.shape != (x.size, 2) or not np.all(np.isfinite(masses)) or np.any(masses < 0):
+        mass, moment = np.ravel(mass).astype(float), np.ravel(moment).astype(float)
+        if mass.size != x.size or moment.size != x.size:
+            raise _fail(path, "has masses that are not given at every station")
+        masses = np.column_stack([mass, moment])
+        if not np.all(np.isfinite(masses)) or np.any(masses < 0):
             raise _fail(path, "has masses that are not finite and >= 0 at every station")
         _check_mass_normalised(path, x, shape, masses)
+    if share is not None:
+        share = np.asarray(share, dtype=np.float64)
+        if share.shape != (frequency.size, len(SHARES)) or not np.all(
+            (share >= 0.0) & (share <= 1.0 + 1e-9)
+        ):
+            raise _fail(path, f"has energy shares that are not in [0, 1], {len(SHARES)} a mode")
     return ModalFile(
         frequency=frequency,
         damping_ratio=None if damping is None else np.asarray(damping, dtype=np.float64),
         station_x=x,
         node_shape=shape,
         energy_share=_shares(x, shape, share, mass, moment),
-        deck_height=None if deck_height is None else float(deck_height),
+        deck_height=_deck_height(path, deck_height),
         deck_mass=masses,
     )
+
+
+def _deck_height(path: Path, value) -> float | None:
+    """[m] The file's `deck_height` attribute, if it has one; a positive finite number."""
+    if value is None:
+        return None
+    try:
+        height = float(np.asarray(value).item())
+    except (TypeError, ValueError):
+        height = float("nan")
+    if not np.isfinite(height) or height <= 0:
+        raise _fail(path, f"has a deck_height attribute ({value!r}) that is not a positive number")
+    return height
+
+
+def _check_distinct_modes(path: Path, frequency: Array, shape: Array) -> None:
+    """An input error for a mode without a shape on the deck (zero at every station) or one
+    given twice (the same frequency and a parallel shape): either leaves the modal mass matrix
+    singular."""
+    flat = shape[:, :, 1:4].reshape(shape.shape[0], -1)
+    peak = np.abs(flat).max(axis=1)
+    zero = np.flatnonzero(peak == 0.0)
+    if zero.size:
+        raise _fail(path, f"mode {zero[0] + 1}: its shape is zero at every station")
+    flat = flat / peak[:, None]
+    norm = np.linalg.norm(flat, axis=1)
+    for k in np.flatnonzero(np.isclose(frequency[1:], frequency[:-1], rtol=1e-9, atol=0.0)):
+        cosine = abs(flat[k] @ flat[k + 1]) / (norm[k] * norm[k + 1])
+        if cosine > 1.0 - 1e-9:
+            raise _fail(path, f"modes {k + 1} and {k + 2} are the same mode (equal frequency "
+                        "and shape)")  # fmt: skip
 
 
 def tributary_lengths(x: Array) -> Array:
@@ -237,8 +314,9 @@ def deck_modal_mass(x: Array, shape: Array, masses: Array) -> Array:
 def _check_mass_normalised(path: Path, x: Array, shape: Array, masses: Array) -> None:
     """An input error naming the first mode whose shape gives the deck more than the whole modal
     mass: its shapes are not mass-normalised (unit peak, say)."""
-    modal = deck_modal_mass(x, shape, masses)
-    over = np.flatnonzero(modal > 1.0 + NORMALISATION_TOLERANCE)
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflow is a mass above 1
+        modal = deck_modal_mass(x, shape, masses)
+    over = np.flatnonzero(~(modal <= 1.0 + NORMALISATION_TOLERANCE))
     if over.size:
         k = int(over[0])
         raise _fail(
