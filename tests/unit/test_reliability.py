@@ -4,6 +4,7 @@ the key or the file, within seconds."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -224,3 +225,32 @@ def test_under_a_memory_and_time_limit_the_answer_comes(write_toml, tmp_path, se
     )  # fmt: skip
     assert run.returncode == code, run.stderr[-500:]
     assert setting.split("=")[0] in run.stderr
+
+
+def test_a_time_step_coarse_against_the_highest_mode_is_a_warning(wvb_cli, write_toml, tmp_path):
+    """The beam's third mode is at 138 Hz: dt = 0.01 s gives it 0.73 steps a period."""
+    result = wvb_cli("run", write_toml(BEAM), "-o", tmp_path / "o", "--set", "solver.dt=0.01",
+                     "--set", "criteria.unloading_cutoff=10")  # fmt: skip
+    assert result.exit_code == 0
+    assert "wvb: warning: solver.dt: 0.01 s is coarse against the highest retained mode " \
+        "(mode 3, 138 Hz)" in result.stderr  # fmt: skip
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text(encoding="utf-8"))
+    assert any(w.startswith("solver.dt: 0.01 s is coarse") for w in summary["warnings"])
+    fine = wvb_cli("run", write_toml(BEAM), "-o", tmp_path / "f")
+    assert fine.exit_code == 0 and "coarse" not in fine.stderr
+
+
+@pytest.mark.parametrize(
+    ("make", "message"),
+    [
+        (lambda d: __import__("os").mkfifo(d / "s.toml") or d / "s.toml", "not a regular"),
+        (lambda d: Path("/dev/null"), "not a regular scenario file (a device, pipe or socket)"),
+        (lambda d: d, "a folder, not a scenario file"),
+        (lambda d: d / ("a" * 300 + ".toml"), "name is longer than 255 bytes"),
+    ],
+)
+def test_special_files_and_long_names_are_named_as_such(wvb_cli, tmp_path, make, message):
+    result = wvb_cli("check", make(tmp_path))
+    assert result.exit_code == 2 and message in result.stderr and "no such" not in result.stderr
+    vehicle = wvb_cli("check", "hongyancun-ice3", "--set", 'train.vehicle="/dev/null.toml"')
+    assert vehicle.exit_code == 2 and "train.vehicle" in vehicle.stderr

@@ -8,6 +8,8 @@ from typing import Annotated, Any, ClassVar
 from pydantic import AfterValidator, BaseModel, ConfigDict, ValidationInfo, model_validator
 from pydantic_core import PydanticCustomError
 
+from wvb.scenario.paths import expand, file_problem
+
 
 class Section(BaseModel):
     """A validated, immutable table of the scenario file.
@@ -62,19 +64,13 @@ def _takes_bool(annotation: Any) -> bool:
 def _resolve_path(value: Path, info: ValidationInfo) -> Path:
     """Resolve a relative path from the scenario file's folder and require that the file exists."""
     base = (info.context or {}).get("base_dir")
-    try:
-        path = Path(value).expanduser()
-    except RuntimeError:
-        raise ValueError(f"cannot expand ~ in {str(value)!r}: no such user or home") from None
+    path = expand(value)
     if not path.is_absolute() and base is not None:
         path = Path(base) / path
     path = path.resolve()
-    if len(path.name.encode()) > 255:
-        raise ValueError(f"the file name is longer than 255 bytes: {path.name[:40]}...")
-    if path.exists() and not path.is_file():
-        raise ValueError(f"not a regular file (a folder, device or pipe): {path}")
-    if not path.is_file():
-        raise ValueError(f"no such file: {path}")
+    problem = file_problem(path)
+    if problem is not None:
+        raise ValueError(f"{problem}: {path}")
     return path
 
 

@@ -13,6 +13,7 @@ from wvb.errors import ScenarioError
 from wvb.scenario.base import dotted
 from wvb.scenario.bridge import BRIDGE_MODELS
 from wvb.scenario.model import Scenario
+from wvb.scenario.paths import expand, file_problem
 
 BUILTIN_PACKAGE = "wvb.scenarios"
 REFERENCE_SCENARIO = "hongyancun-ice3"
@@ -66,14 +67,18 @@ def _depth(value: Any, level: int = 0) -> int:
 
 def locate(path_or_name: str | Path) -> Path:
     """The file of a scenario given by path or by built-in name."""
-    path = Path(path_or_name).expanduser()
-    if path.is_file():
+    try:
+        path = expand(path_or_name)
+    except ValueError as exc:
+        raise ScenarioError(str(exc)) from None
+    problem = file_problem(path)
+    if problem is None:
         return path.resolve()
     name = str(path_or_name)
     if name in builtin_names():
         return builtin_dir() / f"{name}.toml"
-    if path.suffix == ".toml" or path.parent != Path("."):
-        raise ScenarioError(f"{path}: no such scenario file")
+    if path.suffix == ".toml" or path.parent != Path(".") or problem != "no such file":
+        raise ScenarioError(f"{path}: {problem.replace('file', 'scenario file', 1)}")
     known = ", ".join(builtin_names())
     raise ScenarioError(
         f"{name}: neither a scenario file nor a built-in scenario (built-in: {known})"

@@ -19,6 +19,7 @@ from wvb.errors import ScenarioError
 from wvb.scenario.base import Section, key_error
 from wvb.scenario.criteria import CRITERIA
 from wvb.scenario.load import builtin_names, format_validation_error, read_toml
+from wvb.scenario.paths import expand, file_problem
 
 BUILTIN_STUDIES = "wvb.studies"
 WIND_KEY = "wind.mean_speed"
@@ -131,10 +132,10 @@ class StudyFile(Section):
     @classmethod
     def _locate(cls, value: str, info: ValidationInfo) -> str:
         base = (info.context or {}).get("base_dir")
-        path = Path(value).expanduser()
+        path = expand(value)
         if not path.is_absolute() and base is not None:
             path = Path(base) / path
-        if path.is_file():
+        if file_problem(path) is None:
             return str(path.resolve())
         if value in builtin_names():
             return value
@@ -196,11 +197,17 @@ class StudyFile(Section):
 
 def locate_study(path_or_name: str | Path) -> Path:
     """The file of a study given by path or by the name of a shipped study."""
-    path = Path(path_or_name).expanduser()
-    if path.is_file():
+    try:
+        path = expand(path_or_name)
+    except ValueError as exc:
+        raise ScenarioError(str(exc)) from None
+    problem = file_problem(path)
+    if problem is None:
         return path.resolve()
     if str(path_or_name) in builtin_study_names():
         return builtin_study_dir() / f"{path_or_name}.toml"
+    if problem != "no such file":
+        raise ScenarioError(f"{path}: {problem.replace('file', 'study file', 1)}")
     shipped = ", ".join(builtin_study_names())
     raise ScenarioError(f"{path}: no such study file (shipped studies: {shipped})")
 

@@ -8,6 +8,7 @@ from typing import Literal
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from wvb.scenario.base import Section, forbid, key_error, require
+from wvb.scenario.paths import expand, file_problem
 
 VERIFICATION_VEHICLES = ("moving-force", "sprung-mass")
 
@@ -17,14 +18,6 @@ def library_names() -> tuple[str, ...]:
     from wvb.vehicle.library import vehicle_names
 
     return vehicle_names()
-
-
-def _expand(value: str) -> Path:
-    """A path with `~` expanded; an unknown user's `~name` is a clear error."""
-    try:
-        return Path(value).expanduser()
-    except RuntimeError:
-        raise ValueError(f"cannot expand ~ in {value!r}: no such user or home directory") from None
 
 
 def _validate_vehicle_file(path: str) -> None:
@@ -93,11 +86,12 @@ class TrainSection(Section):
             return value
         if value.endswith(".toml"):
             base = (info.context or {}).get("base_dir")
-            path = _expand(value)
+            path = expand(value)
             if not path.is_absolute() and base is not None:
                 path = Path(base) / path
-            if not path.resolve().is_file():
-                raise ValueError(f"no such vehicle file: {path.resolve()}")
+            problem = file_problem(path.resolve())
+            if problem is not None:
+                raise ValueError(f"{problem.replace('file', 'vehicle file', 1)}: {path.resolve()}")
             _validate_vehicle_file(str(path.resolve()))
             return str(path.resolve())
         known = ", ".join((*VERIFICATION_VEHICLES, *library_names()))

@@ -59,6 +59,15 @@ class OutputWarning(UserWarning):
     """An output setting that leaves the stored histories nearly empty."""
 
 
+class TimeStepWarning(UserWarning):
+    """`solver.dt` is coarse against the period of the highest retained bridge mode."""
+
+
+STEPS_PER_PERIOD = 5  # [-] fewer steps than this over the highest mode's period is coarse
+"""Newmark's average acceleration lengthens a period T by about (pi^2 / 12) (dt / T)^2: 3.3 % at
+5 steps a period, 0.8 % at 10."""
+
+
 class SpinUpWarning(UserWarning):
     """The bridge's spin-up left more than `SPIN_UP_LEFT` of a mode's start transient at t = 0."""
 
@@ -161,7 +170,7 @@ def _set_up(plan: RunPlan) -> _Run:
         for key, car in models.items()
     }
     kds = [kernels[id(car)] for car in cars]
-    plan.basis  # noqa: B018  (each part its own stage of the progress display, in turn)
+    _check_time_step(plan.basis.frequency, dt)  # (each part its own stage of the progress)
     irr = plan.irregularity
     if scenario.wind.mean_speed > 0.0:
         plan.wind_field  # noqa: B018
@@ -202,6 +211,25 @@ def _results(plan: RunPlan, run: _Run, status: int, fail_step: int, wall_s, setu
     return results_dataset(plan, run.state.out, done + 1, run.dt, run.stride, stats,
                            [note for note, _ in run.setup_notes + notes], run.monitor_shape,
                            assess=status == 0)  # fmt: skip
+
+
+def _check_time_step(frequency: np.ndarray, dt: float) -> None:
+    """A TimeStepWarning when dt leaves fewer than STEPS_PER_PERIOD steps over the period of the
+    highest retained mode (frequency: (n_mode,) Hz)."""
+    if frequency.size == 0:
+        return
+    k = int(np.argmax(frequency))
+    steps = 1.0 / (frequency[k] * dt)
+    if steps < STEPS_PER_PERIOD:
+        warnings.warn(
+            f"solver.dt: {dt:g} s is coarse against the highest retained mode (mode {k + 1}, "
+            f"{frequency[k]:.3g} Hz): {steps:.2g} steps a period, fewer than "
+            f"{STEPS_PER_PERIOD} (Newmark lengthens its period by more than 3 %); take dt <= "
+            f"{1.0 / (STEPS_PER_PERIOD * frequency[k]):.2g} s or fewer modes "
+            "(bridge.n_modes, bridge.max_frequency)",
+            TimeStepWarning,
+            stacklevel=3,
+        )
 
 
 def output_stride(interval: float, dt: float) -> int:

@@ -42,6 +42,7 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from wvb.errors import ScenarioError
+from wvb.scenario.paths import expand, file_problem
 
 # name: (unit, lower bound kind) with ">0" positive, ">=0" non-negative
 PARAMETERS: dict[str, tuple[str, str]] = {
@@ -322,10 +323,14 @@ def vehicle_path(name: str) -> Path:
 
     if name in vehicle_names():
         return library_dir() / f"{name}.toml"
-    path = Path(name).expanduser()
+    try:
+        path = expand(name)
+    except ValueError as exc:
+        raise ScenarioError(str(exc)) from None
     if path.suffix == ".toml":
-        if not path.is_file():
-            raise ScenarioError(f"{path}: no such vehicle file")
+        problem = file_problem(path)
+        if problem is not None:
+            raise ScenarioError(f"{path}: {problem.replace('file', 'vehicle file', 1)}")
         return path.resolve()
     known = ", ".join(vehicle_names())
     raise ScenarioError(f"{name}: unknown vehicle (library: {known}; or a vehicle .toml file)")

@@ -76,8 +76,11 @@ CHANGES = st.lists(
 )
 
 
-@settings(max_examples=1000, deadline=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=1000,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
 @given(CHANGES)
 def test_generated_modal_files_validate_or_name_the_file(modes, changes):
     ds = modes.copy(deep=True)
