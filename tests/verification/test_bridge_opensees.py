@@ -126,7 +126,7 @@ ops.fix(41, 0, 1, 1, 1, 0, 0)
 
 def test_opensees_import_path(tmp_path: Path):
     """The OpenSeesPy source on a model of its own: frequencies, shapes, their normalisation."""
-    from wvb.bridge.opensees import opensees_modes
+    from wvb.bridge.opensees_process import opensees_modes
 
     script = tmp_path / "beam.py"
     script.write_text(SCRIPT, encoding="utf-8")

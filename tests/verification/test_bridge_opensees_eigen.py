@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from wvb.bridge.opensees import opensees_modes
+from wvb.bridge.opensees_process import opensees_modes
 
 ops = pytest.importorskip("openseespy.opensees")
 

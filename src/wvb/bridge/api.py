@@ -79,7 +79,7 @@ def _highest(raw: RawModes) -> float:
 
 
 def _opensees_basis(bridge: OpenSeesBridge) -> ModalBasis:
-    from wvb.bridge.opensees import opensees_modes
+    from wvb.bridge.opensees_process import opensees_modes
 
     def compute() -> RawModes:
         m = opensees_modes(bridge.script, bridge.deck_nodes, bridge.n_modes, bridge.max_frequency,

@@ -79,68 +79,30 @@ def _openseespy():
     return ops
 
 
-OUTPUT_LIMIT = 64 * 2**20  # [bytes] what a script may print (the rest is an error)
-
-
 class _ScriptExit(Exception):
-    """The script called os._exit, which would end wvb at once."""
-
-
-class _ScriptTimeout(Exception):
-    """The script ran past `bridge.timeout`."""
+    """The script called os._exit, which would end the process at once, unexplained."""
 
 
 @contextlib.contextmanager
-def _guarded_script(timeout: float | None) -> Iterator[None]:
-    """While a script runs: `os._exit` raises instead of ending wvb; in the main thread, an alarm
-    after `timeout` s and a cap on the size of the files it writes (SIGXFSZ ignored, so that a
-    write past the cap fails instead of ending the process)."""
-    import signal
-    import threading
-
+def _exit_refused() -> Iterator[None]:
+    """While a script runs, `os._exit` raises instead of ending the process."""
     real_exit = os._exit
 
     def refuse_exit(code: int = 0) -> None:
         raise _ScriptExit(f"the script called os._exit({code})")
 
     os._exit = refuse_exit  # type: ignore[assignment]
-    main = threading.current_thread() is threading.main_thread()
-    saved = None
     try:
-        if main:
-            import resource
-
-            saved = (signal.getsignal(signal.SIGALRM), signal.getsignal(signal.SIGXFSZ),
-                     resource.getrlimit(resource.RLIMIT_FSIZE))  # fmt: skip
-
-            def alarm(signum, frame):
-                raise _ScriptTimeout(f"it ran longer than bridge.timeout = {timeout:g} s")
-
-            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-            hard = saved[2][1]
-            cap = OUTPUT_LIMIT if hard == resource.RLIM_INFINITY else min(OUTPUT_LIMIT, hard)
-            resource.setrlimit(resource.RLIMIT_FSIZE, (cap, hard))
-            if timeout:
-                signal.signal(signal.SIGALRM, alarm)
-                signal.setitimer(signal.ITIMER_REAL, timeout)
         yield
     finally:
         os._exit = real_exit  # type: ignore[assignment]
-        if main and saved is not None:
-            import resource
-
-            signal.setitimer(signal.ITIMER_REAL, 0.0)
-            signal.signal(signal.SIGALRM, saved[0])
-            resource.setrlimit(resource.RLIMIT_FSIZE, saved[2])
-            signal.signal(signal.SIGXFSZ, saved[1])
 
 
-def run_script(script: Path, timeout: float | None = None):
+def run_script(script: Path):
     """Build the model of `script` in a fresh OpenSeesPy domain; returns the `ops` module.
 
-    The script is Python run in this process (docs/security.md): it may not end wvb (`os._exit`),
-    and in the main thread it may run at most `timeout` s and write at most OUTPUT_LIMIT bytes
-    per file (its captured output included).
+    The script is Python run in this process: wvb runs it in a process of its own with a time
+    limit and a cap on what it writes (`wvb.bridge.opensees_process`, docs/security.md).
     """
     ops = _openseespy()
 
@@ -148,7 +110,7 @@ def run_script(script: Path, timeout: float | None = None):
     error = None
     with _captured_output() as printed:
         try:
-            with _guarded_script(timeout):
+            with _exit_refused():
                 runpy.run_path(str(script), run_name="__wvb_opensees__")
         except BaseException as exc:  # the script's own failure, whatever it is
             error = f"{type(exc).__name__}: {exc}"
@@ -241,16 +203,14 @@ def _mass_matrix(ops) -> tuple[Array, dict[int, list[int]]] | None:
     return M, {tag: list(ops.nodeDOFs(tag)) for tag in ops.getNodeTags()}
 
 
-def opensees_modes(
-    script: Path,
-    deck_nodes: list[int],
-    n_modes: int | None,
-    max_frequency: float | None,
-    timeout: float | None = None,
+def modes_in_this_process(
+    script: Path, deck_nodes: list[int], n_modes: int | None, max_frequency: float | None
 ) -> OpenSeesModes:
-    """Run the script (at most `timeout` s) and its eigen-analysis; the mass-normalised modes
-    along the deck."""
-    ops = run_script(script, timeout)
+    """Run the script and its eigen-analysis here; the mass-normalised modes along the deck.
+
+    wvb calls it in a process of its own (`wvb.bridge.opensees_process.opensees_modes`).
+    """
+    ops = run_script(script)
     x = deck_geometry(ops, deck_nodes)
     lam = _eigen(ops, n_modes, max_frequency)
     if n_modes is None:

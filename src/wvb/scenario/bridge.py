@@ -146,7 +146,7 @@ class OpenSeesBridge(_ModeCount, _StructuralDamping):
         600.0,
         gt=0,
         le=86400,
-        description="[s] Longest time the script may run (in a command's main process).",
+        description="[s] Longest time the script and its eigen-analysis may run (then killed).",
     )
 
 

@@ -85,54 +85,67 @@ def test_the_script_runs_once_per_run(tmp_path: Path, monkeypatch):
     """A whole run (extent, wind field, modes, report's modes) runs the user's script once on a
     cold modal cache and not at all on a warm one (its modes, and so its length, are cached)."""
     import wvb
-    from wvb.bridge import opensees
 
     monkeypatch.setenv("WVB_CACHE_DIR", str(tmp_path / "cache"))
-    calls = []
-    real = opensees.run_script
-    monkeypatch.setattr(
-        opensees,
-        "run_script",
-        lambda script, timeout=None: calls.append(script) or real(script, timeout),
-    )
-    toml = _scenario(tmp_path, GOOD)
+    counter = tmp_path / "runs.txt"
+    toml = _scenario(tmp_path, GOOD + f"\nopen({str(counter)!r}, 'a').write('x')\n")
     keys = {
         "train.vehicle": "moving-force", "train.force": 1e5, "train.speed_kmh": 100.0,
         "train.approach_length": 5.0, "wind.mean_speed": 10.0, "wind.height": 20.0,
-        "solver.dt": 0.01,
+        "solver.dt": 0.005,
     }  # fmt: skip
     out = wvb.simulate(load_scenario(str(toml), keys))
     assert out.attrs["bridge_length"] == pytest.approx(30.0)
-    assert len(calls) == 1
+    assert counter.read_text(encoding="utf-8") == "x"
     plan = plan_run(load_scenario(str(toml), keys))
     wvb.simulate(plan)
     assert (plan.wind_field.station_x[-1], plan.irregularity.x[0]) == (30.0, plan.extent.x_start)
-    assert len(calls) == 1  # the warm cache: no second run of the script
+    assert counter.read_text(encoding="utf-8") == "x"  # the warm cache: no second run
 
 
 @pytest.mark.parametrize(
     ("body", "message"),
     [
-        (
-            "import time\nwhile True:\n    time.sleep(0.01)\n",
-            "ran longer than bridge.timeout = 1 s",
-        ),
+        ("import time\nwhile True:\n    time.sleep(0.01)\n", "ran longer than bridge.timeout"),
         ("import os\nos._exit(0)\n", "called os._exit(0)"),
         ("import sys\nsys.exit(0)\n", "SystemExit"),
         ("import sys\nwhile True:\n    sys.stdout.write('x' * 1000000)\n", "failed"),
+        ("with open('big.bin', 'wb') as f:\n    while True:\n        f.write(b'0' * 2**20)\n",
+         "File too large"),
+        ("import os, signal\nos.kill(os.getpid(), signal.SIGSEGV)\n",
+         "its process ended (killed by signal SIGSEGV) without a model"),
+        ("x = 1\n", "node 1 does not exist"),
     ],
-)
-def test_a_script_cannot_hang_end_wvb_or_fill_the_disk(tmp_path: Path, body, message):
-    """A time limit (bridge.timeout), os._exit and sys.exit turned into errors, and a cap on
-    what the script may print: each an input error naming bridge.script, within seconds."""
+)  # fmt: skip
+def test_a_script_cannot_hang_end_wvb_or_fill_the_disk(tmp_path: Path, monkeypatch, body, message):
+    """The script runs in a process of its own: a time limit (bridge.timeout), its end (os._exit,
+    sys.exit, a crash) and a cap on what it writes, each an input error naming bridge.script or
+    the deck nodes, within seconds; a script that builds no model is one too."""
     import time
 
-    from wvb.bridge.opensees import run_script
+    from wvb.bridge.opensees_process import OUTPUT_LIMIT, opensees_modes
 
+    monkeypatch.chdir(tmp_path)
     script = tmp_path / "bad.py"
     script.write_text(body, encoding="utf-8")
     start = time.perf_counter()
-    with pytest.raises(ScenarioError, match="bridge.script: bad.py failed") as info:
-        run_script(script, timeout=1.0)
+    with pytest.raises(ScenarioError, match=r"^bridge\.(script: bad.py failed|deck_nodes)") as info:
+        opensees_modes(script, [1, 2], 2, None, timeout=2.0)
     assert message in str(info.value)
     assert time.perf_counter() - start < 30.0
+    assert not (tmp_path / "big.bin").exists() or (tmp_path / "big.bin").stat().st_size \
+        <= OUTPUT_LIMIT  # fmt: skip
+
+
+def test_the_time_limit_holds_on_a_worker_thread(tmp_path: Path):
+    """A Dask worker runs cases on threads: the limit does not rely on the main thread's alarm."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from wvb.bridge.opensees_process import opensees_modes
+
+    script = tmp_path / "hang.py"
+    script.write_text("while True:\n    pass\n", encoding="utf-8")
+    with ThreadPoolExecutor(1) as pool:
+        future = pool.submit(opensees_modes, script, [1, 2], 2, None, 2.0)
+        with pytest.raises(ScenarioError, match="ran longer than bridge.timeout = 2 s"):
+            future.result(timeout=60)
