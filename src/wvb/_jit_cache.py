@@ -16,6 +16,8 @@ import shutil
 import sys
 from pathlib import Path
 
+from wvb.errors import WRITE_FAILURES
+
 PACKAGE = Path(__file__).parent
 KEEP = 4  # [-] digest folders kept (other checkouts and versions of wvb on the same machine)
 
@@ -66,7 +68,15 @@ def clear() -> None:
 
 
 def from_damaged_cache(exc: BaseException) -> bool:
-    """Whether an exception was raised while numba read its cache (a damaged cache file)."""
+    """Whether an exception was raised while numba read its cache (a damaged cache file); a
+    file system that refuses to write (full, over quota, read-only) is not damage."""
+    if isinstance(exc, OSError) and exc.errno in WRITE_FAILURES:
+        return False
+    return raised_in_numba_cache(exc)
+
+
+def raised_in_numba_cache(exc: BaseException) -> bool:
+    """Whether an exception was raised inside numba's caching module (reading or saving)."""
     tb = exc.__traceback__
     while tb is not None:
         name = tb.tb_frame.f_code.co_filename.replace("\\", "/")

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import importlib
+import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -17,7 +18,7 @@ from typing import Annotated, Any, TypeVar
 import typer
 from rich.console import Console
 
-from wvb.errors import WvbError
+from wvb.errors import WRITE_FAILURES, WvbError
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -66,6 +67,11 @@ def _guarded(command: F) -> F:
         except KeyboardInterrupt:
             stderr.print("wvb: interrupted", markup=False)
             raise typer.Exit(130) from None
+        except OSError as exc:
+            if kwargs.get("debug") or exc.errno not in WRITE_FAILURES:
+                raise
+            stderr.print(f"wvb: error: {_write_failure(exc)}", markup=False)
+            raise typer.Exit(2) from None
         except Exception as exc:  # anything else is a bug: say so in one line
             if kwargs.get("debug"):
                 raise
@@ -77,6 +83,19 @@ def _guarded(command: F) -> F:
             raise typer.Exit(1) from None
 
     return wrapper  # type: ignore[return-value]
+
+
+def _write_failure(exc: OSError) -> str:
+    """The one line for a write that a file system refused."""
+    from wvb import _jit_cache
+
+    where = f"{exc.filename}: " if exc.filename else ""
+    if not where and _jit_cache.raised_in_numba_cache(exc):
+        where = f"{os.environ.get('NUMBA_CACHE_DIR', 'numba cache')} (numba's cache): "
+    return (
+        f"{where}cannot be written ({exc.strerror}): free space (or raise the quota or limit), or "
+        "write elsewhere (-o; WVB_CACHE_DIR for the caches)"
+    )
 
 
 def _once_more_on_a_damaged_cache(command: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:

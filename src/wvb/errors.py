@@ -6,6 +6,12 @@ exit status (2 for bad input, 3 for a numerical failure of the integrator).
 
 from __future__ import annotations
 
+import errno
+
+WRITE_FAILURES = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EROFS})
+"""errno values of a file system that refuses a write: full, over quota, over a file size limit,
+read-only. The command line answers them with exit 2 and the file's name, not as a bug."""
+
 
 class WvbError(Exception):
     """Base of the errors that wvb reports to its user without a traceback."""

@@ -46,7 +46,7 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
 
 def check_free_space(folder: Path, needed: float, what: str) -> None:
     """An input error when `folder`'s file system has less than `needed` bytes free, before
-    writing `what` (HDF5 ends the process on a full disk instead of raising)."""
+    writing `what` (found before the work, not at its end)."""
     import shutil
 
     from wvb.errors import ScenarioError
@@ -70,10 +70,22 @@ def write_json(path: Path, data: Any) -> Path:
 
 
 def write_netcdf(path: Path, dataset: xr.Dataset, encoding: dict | None = None) -> Path:
-    """Write a Dataset as NetCDF4 (h5netcdf engine) atomically, with xarray's `encoding`."""
-    return atomic_write(
-        path, lambda tmp: dataset.to_netcdf(tmp, engine="h5netcdf", encoding=encoding)
-    )
+    """Write a Dataset as NetCDF4 (h5netcdf engine) atomically, with xarray's `encoding`.
+
+    HDF5 builds the file in memory and Python writes its bytes: a write that fails (a full disk,
+    a quota, a file size limit) is then an OSError, which HDF5 writing to disk itself would turn
+    into a crash of the process when it closes the file. The cost is the file's size in memory
+    for the moment of the write.
+    """
+    data = dataset.to_netcdf(engine="h5netcdf", encoding=encoding)
+    return atomic_write(path, lambda tmp: _write_bytes(tmp, data))
+
+
+def _write_bytes(path: Path, data: memoryview | bytes) -> None:
+    with path.open("wb") as fh:
+        fh.write(data)
+        fh.flush()
+        os.fsync(fh.fileno())
 
 
 def _umask() -> int:

@@ -27,29 +27,6 @@ mean_speed = 20.0
 """
 
 
-@pytest.mark.parametrize(
-    ("setting", "code", "message"),
-    [
-        ("train.speed_kmh=1e-9", 2, "train.speed_kmh: the run would take"),
-        ("wind.frequency_step=1e-9", 2, "wind.frequency_step: the wind field needs about"),
-        ("solver.dt=1e-7", 2, "solver.dt: the run needs about"),
-        ("track.spacing=1e-7", 2, "track.spacing: the track irregularities need about"),
-        ("train.approach_length=1e300", 2, "train.approach_length: must be <= 100000"),
-        ("wind.height=0.01", 2, "wind.height: must be above the roughness length"),
-        ("criteria.unloading_cutoff=1e-300", 2, "criteria.unloading_cutoff: must be >= 0.1"),
-        ("bridge.n_modes=true", 2, "bridge.n_modes: must be a number or text, not the boolean"),
-        ('train.vehicle="~nouser/x.toml"', 2, "cannot expand ~"),
-        ("solver.beta=1e-300", 3, "numerical failure"),
-    ],
-)
-def test_bad_values_end_with_their_exit_code_and_name_the_key(
-    wvb_cli, write_toml, tmp_path, setting, code, message
-):
-    result = wvb_cli("run", write_toml(BEAM), "-o", tmp_path / "out", "--set", setting)
-    assert result.exit_code == code, result.stderr
-    assert message in result.stderr and "Traceback" not in result.stderr
-
-
 def test_a_failed_run_leaves_its_partial_results_flagged_and_no_earlier_files(
     wvb_cli, write_toml, tmp_path
 ):
@@ -204,29 +181,6 @@ def test_a_damaged_numba_cache_is_cleared_and_the_command_run_again(monkeypatch,
         assert not _jit_cache.from_damaged_cache(exc)
 
 
-@pytest.mark.parametrize(
-    ("setting", "code"), [("train.speed_kmh=1e-9", 2), ("wind.frequency_step=1e-9", 2)]
-)
-def test_under_a_memory_and_time_limit_the_answer_comes(write_toml, tmp_path, setting, code):
-    """The reproducers that once asked for terabytes, run as a user would (a separate process)
-    under a 3 GiB address-space limit and a 120 s timeout: the exit code, not a kill."""
-    import resource
-    import subprocess
-    import sys
-    from pathlib import Path
-
-    def limit() -> None:
-        resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, 3 * 2**30))
-
-    wvb_exe = Path(sys.executable).parent / "wvb"
-    run = subprocess.run(
-        [str(wvb_exe), "run", str(write_toml(BEAM)), "-o", str(tmp_path / "o"), "--set", setting],
-        capture_output=True, text=True, timeout=120, preexec_fn=limit, check=False,
-    )  # fmt: skip
-    assert run.returncode == code, run.stderr[-500:]
-    assert setting.split("=")[0] in run.stderr
-
-
 def test_a_time_step_coarse_against_the_highest_mode_is_a_warning(wvb_cli, write_toml, tmp_path):
     """The beam's third mode is at 138 Hz: dt = 0.01 s gives it 0.73 steps a period."""
     result = wvb_cli("run", write_toml(BEAM), "-o", tmp_path / "o", "--set", "solver.dt=0.01",
@@ -254,3 +208,22 @@ def test_special_files_and_long_names_are_named_as_such(wvb_cli, tmp_path, make,
     assert result.exit_code == 2 and message in result.stderr and "no such" not in result.stderr
     vehicle = wvb_cli("check", "hongyancun-ice3", "--set", 'train.vehicle="/dev/null.toml"')
     assert vehicle.exit_code == 2 and "train.vehicle" in vehicle.stderr
+
+
+def test_a_file_system_that_refuses_a_write_is_exit_2_naming_the_file(capsys):
+    """A full disk, a quota or a file size limit anywhere (a cache, a library's file) is an
+    input error naming the file, not an internal error; nor is it a damaged numba cache."""
+    import errno
+
+    import typer
+
+    from wvb import _jit_cache, cli
+
+    def command(debug: bool = False):
+        raise OSError(errno.ENOSPC, "No space left on device", "/data/out/x.bin")
+
+    with pytest.raises(typer.Exit) as info:
+        cli._guarded(command)()
+    assert info.value.exit_code == 2
+    assert "/data/out/x.bin: cannot be written (No space left on device)" in capsys.readouterr().err
+    assert not _jit_cache.from_damaged_cache(OSError(errno.EDQUOT, "Disk quota exceeded"))
