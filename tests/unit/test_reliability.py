@@ -117,6 +117,24 @@ def test_a_sweep_resumed_after_its_vehicle_file_changed_refuses(wvb_cli, write_t
     assert "checks" in json.loads((case / "summary.json").read_text(encoding="utf-8"))
 
 
+def test_a_sweep_runs_only_the_case_whose_summary_was_deleted(wvb_cli, write_toml, tmp_path):
+    base = write_toml(
+        '[bridge]\nmodel = "rigid"\nlength = 20.0\n[train]\nvehicle = "ICE3"\n'
+        'speed_kmh = 200.0\napproach_length = 5.0\n[track]\nspectrum = "none"\n',
+        "base.toml",
+    )
+    study = write_toml(f'scenario = "{base}"\nseeds = 1\n[grid]\n'
+                       '"train.speed_kmh" = [150.0, 200.0]\n', "study.toml")  # fmt: skip
+    out = tmp_path / "sw"
+    assert wvb_cli("sweep", study, "-o", out, "--workers", "1").exit_code == 0
+    summaries = sorted((out / "cases").glob("*/summary.json"))
+    kept = summaries[1].stat().st_mtime_ns
+    summaries[0].unlink()
+    again = wvb_cli("sweep", study, "-o", out, "--workers", "1")
+    assert again.exit_code == 0 and "2 cases: 1 run, 1 already finished" in again.stdout
+    assert summaries[0].is_file() and summaries[1].stat().st_mtime_ns == kept
+
+
 def test_a_modal_cache_entry_with_nan_is_computed_again(tmp_path, monkeypatch):
     import numpy as np
 
