@@ -9,10 +9,11 @@ from rich.table import Table
 
 from wvb.commands.tables import grid_table
 from wvb.files import folder_lock, write_json
+from wvb.scenario.study import PROBABILITY
 from wvb.study.cases import load_plan
 from wvb.study.critical import critical_rows
 from wvb.study.execute import Runner
-from wvb.study.plots import write_envelope_plot
+from wvb.study.plots import write_envelope_plot, write_fragility_plot
 from wvb.study.report import write_critical_report
 from wvb.study.store import CaseStore
 
@@ -45,7 +46,12 @@ def critical_command(
     plot = write_envelope_plot(
         rows, keys, plan.base.train.speed_kmh, out_dir / "plots" / "safety_envelope.png"
     )
-    stdout.print(_table(rows, keys, plan.study.critical.statistic))
+    plots = {"safety_envelope": plot}
+    if plan.study.critical.statistic == PROBABILITY:
+        plots["fragility"] = write_fragility_plot(rows, keys, out_dir / "plots" / "fragility.png")
+        stdout.print(_probability_table(rows, keys))
+    else:
+        stdout.print(_table(rows, keys, plan.study.critical.statistic))
     for row in rows:
         if row["bracket"] == "failed":
             error = row["error"]
@@ -54,8 +60,7 @@ def critical_command(
                 f"{error['message']}",
                 markup=False,
             )
-    report = write_critical_report(out_dir / "report.html", plan, rows, keys,
-                                   {"safety_envelope": plot})  # fmt: skip
+    report = write_critical_report(out_dir / "report.html", plan, rows, keys, plots)
     stdout.print(f"{runner.ran} cases run; wrote {path}, {report} and {plot}", markup=False)
 
 
@@ -72,5 +77,32 @@ def _table(rows: list[dict], keys: list[str], statistic: str) -> Table:
             "-" if critical is None else f"{critical:.4g}",
             row["bracket"],
             "-" if safe is None else f"{safe:.4g}",
+        )
+    return table
+
+
+def _probability_table(rows: list[dict], keys: list[str]) -> Table:
+    confidence = rows[0].get("confidence", 0.9) if rows else 0.9
+    table, _ = grid_table(
+        f"mean wind speed \\[m/s] at each probability of exceedance in one crossing "
+        f"({100 * confidence:.0f} % interval)",
+        keys, ["criterion", "limit", "targets", "median", "beta", "seeds", "bracket"],
+    )  # fmt: skip
+    for row in rows:
+        fit = row.get("fragility")
+        targets = "; ".join(
+            f"{t['probability']:g}: {t['wind_speed']:.3g} "
+            f"({t['interval'][0]:.3g}-{t['interval'][1]:.3g})" + ("" if t["converged"] else " *")
+            for t in row.get("targets", [])
+        )  # fmt: skip
+        table.add_row(
+            *(str(row[k]) for k in keys),
+            row["criterion"],
+            "-" if row["limit"] is None else f"{row['limit']:.4g}",
+            targets or "-",
+            "-" if not fit else f"{fit['median']:.3g}",
+            "-" if not fit else f"{fit['beta']:.2g}",
+            str(row["seeds"]),
+            row["bracket"],
         )
     return table

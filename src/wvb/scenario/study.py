@@ -24,6 +24,7 @@ from wvb.scenario.paths import expand, file_problem
 BUILTIN_STUDIES = "wvb.studies"
 WIND_KEY = "wind.mean_speed"
 SEED_KEY = "seed"
+PROBABILITY = "probability"  # the statistic of `wvb critical` that fits a fragility curve
 QUANTILE = re.compile(r"p(\d+(?:\.\d+)?)")
 Scalar = bool | int | float | str
 
@@ -68,7 +69,19 @@ class CriticalSection(Section):
         description="Criteria judged, each against its limit in the scenario's active set.",
     )
     statistic: str = Field(
-        "max", description="Over the seeds: 'max', 'mean', or a quantile 'pNN' (0 <= NN <= 100)."
+        "max",
+        description="Over the seeds: 'max', 'mean', a quantile 'pNN' (0 <= NN <= 100), or "
+        "'probability' (the probability of exceedance and its fragility curve).",
+    )
+    targets: tuple[float, ...] = Field(
+        (0.01, 0.05, 0.5),
+        description="[-] Probabilities of exceedance whose wind speeds `probability` seeks.",
+    )
+    max_seeds: int = Field(
+        200, ge=1, le=10_000, description="[-] Most seeds at one wind speed (`probability`)."
+    )
+    confidence: float = Field(
+        0.9, gt=0.5, lt=1.0, description="[-] Confidence level of the intervals (`probability`)."
     )
 
     @field_validator("wind_range")
@@ -97,9 +110,23 @@ class CriticalSection(Section):
     @classmethod
     def _statistic(cls, value: str) -> str:
         q = quantile_of(value)
-        if value in ("max", "mean") or (q is not None and 0.0 <= q <= 1.0):
+        if value in ("max", "mean", PROBABILITY) or (q is not None and 0.0 <= q <= 1.0):
             return value
-        raise ValueError(f"must be 'max', 'mean' or a quantile 'p0' to 'p100', got {value!r}")
+        raise ValueError(
+            f"must be 'max', 'mean', 'probability' or a quantile 'p0' to 'p100', got {value!r}"
+        )
+
+    @field_validator("targets")
+    @classmethod
+    def _probabilities(cls, value: tuple[float, ...]) -> tuple[float, ...]:
+        if not value:
+            raise ValueError("needs at least one probability")
+        for i, p in enumerate(value):
+            if not 0.0 < p < 1.0:
+                raise ValueError(f"[{i}]: a probability strictly between 0 and 1, got {p}")
+            if p in value[:i]:
+                raise ValueError(f"[{i}]: {p} is given twice")
+        return tuple(sorted(value))
 
     @model_validator(mode="after")
     def _tolerance_fits(self) -> CriticalSection:
@@ -110,6 +137,33 @@ class CriticalSection(Section):
                 f"must be below the width of wind_range ({hi - lo:g} m/s), got {self.tolerance:g}",
             )
         return self
+
+
+class RulesSection(Section):
+    """`[rules]`: the operator's wind-warning table that `wvb rules` draws from the fragility."""
+
+    target: float = Field(
+        0.05, gt=0, lt=1, description="[-] Probability of exceedance a permitted speed may reach."
+    )
+    wind_bands: tuple[float, ...] = Field(
+        (0.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0),
+        description="[m/s] Rising edges of the bands of 10-min mean wind at deck level.",
+    )
+    anemometer_height: float | None = Field(
+        None, gt=0, le=1000, description="[m] Height of the anemometer the table is also given "
+        "for (log profile with the scenario's roughness length); none: the deck's height only.",
+    )  # fmt: skip
+
+    @field_validator("wind_bands")
+    @classmethod
+    def _edges(cls, value: tuple[float, ...]) -> tuple[float, ...]:
+        if len(value) < 2:
+            raise ValueError("needs at least two edges (one band)")
+        if value[0] < 0 or any(b <= a for a, b in zip(value, value[1:], strict=False)):
+            raise ValueError(f"must rise from >= 0, got {list(value)}")
+        if not all(math.isfinite(v) for v in value):
+            raise ValueError("must be finite")
+        return value
 
 
 class StudyFile(Section):
@@ -127,6 +181,7 @@ class StudyFile(Section):
         default_factory=dict, description="Dotted key to its values; the cases are the product."
     )
     critical: CriticalSection = Field(default_factory=CriticalSection)
+    rules: RulesSection = Field(default_factory=RulesSection)
 
     @field_validator("scenario")
     @classmethod
@@ -187,6 +242,11 @@ class StudyFile(Section):
                 raise key_error(f"grid.{key}", "also given in [set]; give it in one place")
         if SEED_KEY in self.set_:
             raise key_error(f"set.{SEED_KEY}", "the seeds are given by the top-level key `seeds`")
+        if self.critical.statistic == PROBABILITY and self.critical.max_seeds < self.seeds:
+            raise key_error(
+                "critical.max_seeds",
+                f"must be at least `seeds` ({self.seeds}), got {self.critical.max_seeds}",
+            )
         return self
 
     @property

@@ -125,12 +125,16 @@ def point_scenario(plan: StudyPlan, point: Point) -> Scenario:
         raise ScenarioError(f"grid point {point_label(point)}: {exc}") from None
 
 
-def point_cases(plan: StudyPlan, point: Point, scenario: Scenario | None = None) -> list[Case]:
-    """The cases of one point, one per seed (the point's scenario validated once)."""
+def point_cases(
+    plan: StudyPlan, point: Point, scenario: Scenario | None = None, n_seeds: int | None = None
+) -> list[Case]:
+    """The cases of one point, one per seed 1..n_seeds (the study's `seeds` by default; the
+    point's scenario validated once)."""
     scenario = scenario or point_scenario(plan, point)
+    seeds = plan.seeds if n_seeds is None else range(1, n_seeds + 1)
     return [
         Case(case_name(point, seed), point, seed, scenario.model_copy(update={"seed": seed}))
-        for seed in plan.seeds
+        for seed in seeds
     ]
 
 

@@ -22,9 +22,16 @@ from wvb.assess.limits import LIMIT_SETS
 from wvb.errors import OverturnedError, ScenarioError
 from wvb.scenario import Scenario
 from wvb.scenario.bridge import RigidBridge
-from wvb.scenario.study import WIND_KEY
+from wvb.scenario.study import PROBABILITY, WIND_KEY
 from wvb.study.cases import Case, Point, StudyPlan, grid_points, point_cases, point_scenario
 from wvb.study.execute import Outcome, Runner
+from wvb.study.probability import (
+    Counts,
+    ProbabilityResult,
+    count,
+    evaluation_rows,
+    probability_step,
+)
 from wvb.study.search import Judgement, SearchResult, scan_speeds, search_step, statistic
 
 
@@ -63,6 +70,10 @@ def search_points(plan: StudyPlan) -> list[Point]:
             check_criteria(plan, point_scenario(plan, search_wind_point(plan, point, wind)))
     return points
 
+
+BAND_PROBABILITIES = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.98,
+                      0.99)  # fmt: skip
+"""[-] Probabilities at which critical.json gives the fragility's band (the wind from, to)."""
 
 OVERTURN_EXCEEDS = ("offload_factor", "wheel_unloading", "derailment_factor")
 """The criteria a car that the mean wind overturns exceeds (its wheels leave the rails)."""
@@ -147,6 +158,98 @@ def _row(
     return row
 
 
+def probability_rows(plan: StudyPlan, runner: Runner) -> list[dict[str, Any]]:
+    """The rows of `critical.json` for `statistic = "probability"`: per point of the other axes
+    and criterion, the fragility curve and the wind speeds at the target probabilities."""
+    crit, batch = plan.study.critical, plan.study.seeds
+    points = search_points(plan)
+    scan = scan_speeds(crit.wind_range, plan.study.grid.get(WIND_KEY, ()))
+    known: dict[tuple[int, str], dict[float, Counts]] = {
+        (i, c): {} for i in range(len(points)) for c in crit.criteria
+    }
+    results: dict[tuple[int, str], ProbabilityResult] = {}
+    for round_ in range(1, 10_000):
+        needed: dict[tuple[int, float], int] = {}
+        for (i, criterion), judged in known.items():
+            if (i, criterion) in results:
+                continue
+            step = probability_step(scan, crit.tolerance, crit.targets, batch, crit.max_seeds,
+                                    crit.confidence, judged)  # fmt: skip
+            if isinstance(step, ProbabilityResult):
+                results[(i, criterion)] = step
+                continue
+            for speed, seeds in step.items():
+                needed[(i, speed)] = max(needed.get((i, speed), 0), seeds)
+        if not needed:
+            break
+        cases = {
+            (i, s): point_cases(plan, search_wind_point(plan, points[i], s), n_seeds=n)
+            for (i, s), n in sorted(needed.items())
+        }
+        outcomes = runner.run([c for group in cases.values() for c in group], f"round {round_}")
+        for (i, s), group in cases.items():
+            for criterion in crit.criteria:
+                if (i, criterion) not in results:
+                    j = judge(group, outcomes, criterion, "max")
+                    known[(i, criterion)][s] = Counts(
+                        count(j.values, j.limit), len(group), j.values, j.limit, j.error
+                    )
+    return [
+        _probability_row(
+            plan, points[i], criterion, results[(i, criterion)], known[(i, criterion)]
+        )  # fmt: skip
+        for i in range(len(points))
+        for criterion in crit.criteria
+    ]
+
+
+def _probability_row(
+    plan: StudyPlan,
+    point: Point,
+    criterion: str,
+    result: ProbabilityResult,
+    known: Mapping[float, Counts],
+) -> dict[str, Any]:
+    crit = plan.study.critical
+    lo = crit.wind_range[0]
+    code = point_scenario(plan, search_wind_point(plan, point, lo)).criteria.code
+    limits = [c.limit for c in known.values() if c.limit is not None]
+    fit = result.fragility
+    critical = {"inside": result.targets[0].wind_speed if result.targets else None,
+                "below": lo}.get(result.bracket)  # fmt: skip
+    safe = [u for u, c in known.items() if c.error is None and c.exceeded == 0]
+    row: dict[str, Any] = {
+        "criterion": criterion,
+        "critical_wind_speed": critical,
+        "bracket": result.bracket,
+        "seeds": max((c.seeds for c in known.values()), default=0),
+        **dict(point),
+        "safe_wind_speed": max(safe) if safe else None,
+        "statistic": crit.statistic,
+        "limit": limits[0] if limits else None,
+        "code": code,
+        "wind_range": list(crit.wind_range),
+        "tolerance": crit.tolerance,
+        "confidence": crit.confidence,
+        "fragility": None if fit is None else {
+            "median": fit.median,
+            "beta": fit.beta,
+            "median_interval": list(fit.wind_interval(0.5)),
+            "beta_interval": list(fit.beta_interval()),
+            "band": [[p, *fit.wind_interval(p)] for p in BAND_PROBABILITIES],
+        },
+        "targets": [
+            {"probability": t.probability, "wind_speed": t.wind_speed,
+             "interval": list(t.interval), "converged": t.converged}
+            for t in result.targets
+        ],
+        "evaluations": evaluation_rows(known, crit.confidence),
+    }  # fmt: skip
+    if result.error is not None:
+        row["error"] = result.error
+    return row
+
+
 def critical_rows(plan: StudyPlan, runner: Runner) -> list[dict[str, Any]]:
     """The rows of `critical.json`: one per point of the other axes and criterion.
 
@@ -158,6 +261,8 @@ def critical_rows(plan: StudyPlan, runner: Runner) -> list[dict[str, Any]]:
         Runs (or finds stored) the cases.
     """
     crit = plan.study.critical
+    if crit.statistic == PROBABILITY:
+        return probability_rows(plan, runner)
     points = search_points(plan)
     scan = scan_speeds(crit.wind_range, plan.study.grid.get(WIND_KEY, ()))
     known: dict[tuple[int, str], dict[float, Judgement]] = {

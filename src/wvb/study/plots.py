@@ -246,3 +246,52 @@ def write_envelope_plot(
     )
     fig.subplots_adjust(left=0.11, right=0.97, top=0.92, bottom=0.12)
     return _save(fig, Path(path))
+
+
+def write_fragility_plot(rows: list[dict[str, Any]], keys: Sequence[str], path: Path) -> Path:
+    """Probability of exceedance against the mean wind, a panel per criterion: each grid point's
+    counts k / n with their Clopper-Pearson intervals, the fitted lognormal curve and its
+    confidence band (`statistic = "probability"`)."""
+    from scipy.special import ndtr
+
+    criteria = list(dict.fromkeys(r["criterion"] for r in rows))
+    fig = Figure(figsize=(6.4, 3.6 * len(criteria)))
+    colours = itertools.cycle(f"C{i}" for i in range(10))
+    lo, hi = rows[0]["wind_range"]
+    for n, criterion in enumerate(criteria):
+        ax = fig.add_subplot(len(criteria), 1, n + 1)
+        for row in (r for r in rows if r["criterion"] == criterion):
+            colour = next(colours)
+            label = ", ".join(f"{k} = {row[k]}" for k in keys) or "the base scenario"
+            done = [e for e in row["evaluations"] if "probability" in e]
+            if done:
+                u = np.array([e["wind_speed"] for e in done])
+                p = np.array([e["probability"] for e in done])
+                ci = np.array([e["probability_interval"] for e in done])
+                ax.errorbar(u, p, yerr=[p - ci[:, 0], ci[:, 1] - p], fmt="o", ms=3,
+                            color=colour, capsize=2, lw=0.8)  # fmt: skip
+            fit = row.get("fragility")
+            if fit:
+                wind = np.linspace(max(lo, 1e-3), hi, 300)
+                ax.plot(wind, ndtr(np.log(wind / fit["median"]) / fit["beta"]), color=colour,
+                        label=f"{label}: median {fit['median']:.3g} m/s, "
+                        f"beta {fit['beta']:.2g}")  # fmt: skip
+                band = np.array(fit["band"])
+                ax.fill_betweenx(band[:, 0], band[:, 1], band[:, 2], color=colour, alpha=0.15,
+                                 lw=0)  # fmt: skip
+            else:
+                ax.plot([], [], "o", color=colour, label=f"{label}: {row['bracket']}")
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(-0.02, 1.02)
+        ax.set_xlabel("mean wind speed at deck level [m/s]")
+        ax.set_ylabel(f"P({criterion} > limit) [-]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    confidence = rows[0].get("confidence", 0.9)
+    fig.suptitle(
+        f"Fragility: probability of exceedance in one crossing ({100 * confidence:.0f} % "
+        "intervals and band)",
+        fontsize=10,
+    )
+    fig.tight_layout()
+    return _save(fig, Path(path))

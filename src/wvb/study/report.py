@@ -15,6 +15,7 @@ import xarray as xr
 
 from wvb.files import write_text
 from wvb.output.report import STYLE, figure_html, table
+from wvb.scenario.study import PROBABILITY
 from wvb.study.cases import StudyPlan
 
 
@@ -120,9 +121,33 @@ def critical_report(
         for row in rows
     ]  # fmt: skip
     classes = ["fail" if row["bracket"] == "failed" else "pass" for row in rows]
+    if statistic == PROBABILITY:
+        header = [*keys, "criterion", "limit", "target p", "wind [m/s]", "interval [m/s]",
+                  "median [m/s]", "beta", "seeds", "bracket"]  # fmt: skip
+        table_rows, classes = [], []
+        for row in rows:
+            fit = row.get("fragility") or {}
+            for t in row.get("targets") or [{}]:
+                interval = t.get("interval")
+                table_rows.append([
+                    *(row[k] for k in keys), row["criterion"], row["limit"], t.get("probability"),
+                    t.get("wind_speed"),
+                    None if interval is None else f"{interval[0]:.4g} - {interval[1]:.4g}",
+                    fit.get("median"), fit.get("beta"), row.get("seeds"), row["bracket"],
+                ])  # fmt: skip
+                classes.append("fail" if row["bracket"] == "failed" or not t.get("converged",
+                               True) else "pass")  # fmt: skip
     details = []
     for row in rows:
         where = ", ".join(f"{k} = {row[k]}" for k in keys) or "the base scenario"
+        if statistic == PROBABILITY:
+            details += [f"<h3>{escape(row['criterion'])} at {escape(where)}</h3>",
+                        table(["wind [m/s]", "seeds", "exceeded", "k / n", "interval"], [
+                            [e["wind_speed"], e["seeds"], e.get("exceeded"), e.get("probability"),
+                             "-" if "probability_interval" not in e else
+                             "{:.3g} - {:.3g}".format(*e["probability_interval"])]
+                            for e in row.get("evaluations", [])])]  # fmt: skip
+            continue
         evaluated = [
             [e["wind_speed"], e["value"], "exceeded" if e["exceeded"] else "holds",
              ", ".join(f"{v:.4g}" for v in e.get("values", []) if v is not None),
@@ -137,9 +162,7 @@ def critical_report(
         ]
     parts = [
         f"<h1>Critical wind speeds: {escape(plan.path.stem)}</h1>",
-        f"<p>Base scenario: {escape(plan.base.title or study.scenario)}. The mean wind speed at "
-        f"deck level above which the {escape(statistic)} over the seeds of each criterion "
-        "exceeds its limit, by bracketing and bisection (docs/reference.md, `wvb critical`).</p>",
+        f"<p>Base scenario: {escape(plan.base.title or study.scenario)}. {_method(study)}</p>",
         "<h2>The safety envelope</h2>",
         *(figure_html(stem, path) for stem, path in plots.items()),
         "<h2>Critical wind speeds</h2>",
@@ -154,6 +177,27 @@ def critical_report(
         '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
         f"<title>wvb critical {escape(plan.path.stem)}</title><style>{STYLE}</style></head>"
         f"<body>\n{body}\n</body></html>\n"
+    )
+
+
+def _method(study) -> str:
+    statistic = study.critical.statistic
+    if statistic == PROBABILITY:
+        crit = study.critical
+        return (
+            "The probability that a crossing's maximum exceeds the limit, against the mean wind "
+            "speed at deck level (10-min mean): exact binomial (Clopper-Pearson) intervals at each "
+            "wind speed, a lognormal fragility curve fitted by maximum likelihood over all of "
+            "them, and the wind speeds at the target probabilities with "
+            f"{100 * crit.confidence:.0f} % profile-likelihood intervals; seeds added near each "
+            f"target until its interval is no wider than {crit.tolerance:g} m/s, up to "
+            f"{crit.max_seeds} at one wind speed "
+            "(docs/studies.md). The envelope shows the wind speed of the lowest target."
+        )
+    return (
+        f"The mean wind speed at deck level above which the {escape(statistic)} over the seeds of "
+        "each criterion exceeds its limit, by bracketing and bisection (docs/reference.md, "
+        "`wvb critical`)."
     )
 
 

@@ -247,3 +247,58 @@ def test_critical_counts_an_overturned_car_as_exceeding_unloading_and_derailment
     case = out / "cases" / f"wind.mean_speed=60.0,train.speed_kmh={syn.OVERTURN_SPEED!r},seed=2"
     error = json.loads((case / "error.json").read_text())
     assert error["kind"] == "overturned" and error["exit_code"] == 3 and error["car"] == 1
+
+
+PROBABILITY = f"""scenario = "base.toml"
+seeds = 10
+[grid]
+"train.speed_kmh" = [{syn.LOGNORMAL_SPEED}]
+[critical]
+wind_range = [10.0, 60.0]
+tolerance = 2.0
+criteria = ["offload_factor"]
+statistic = "probability"
+targets = [0.05, 0.5]
+max_seeds = 60
+"""
+
+
+def test_critical_probability_fits_the_known_lognormal_and_seeds_where_it_decides(
+    synthetic, scheduler, wvb_cli, tmp_path
+):
+    """The synthetic threshold is lognormal over the seeds (median 30 m/s, beta 0.1): the fitted
+    curve's intervals hold the truth, seeds are added near the targets (above the first 10),
+    never above max_seeds, and the search stops with every target found or its seeds spent."""
+    out = tmp_path / "out"
+    result = wvb_cli("critical", synthetic(PROBABILITY, "p.toml"), "-o", out, "--scheduler",
+                     scheduler)  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    (row,) = json.loads((out / "critical.json").read_text())
+    fit, targets = row["fragility"], row["targets"]
+    lo, hi = fit["median_interval"]
+    assert lo <= syn.LOGNORMAL_MEDIAN <= hi and lo <= fit["median"] <= hi
+    assert fit["beta_interval"][0] <= syn.LOGNORMAL_BETA <= fit["beta_interval"][1]
+    assert [t["probability"] for t in targets] == [0.05, 0.5]
+    assert targets[1]["wind_speed"] == pytest.approx(fit["median"])
+    true_5 = syn.LOGNORMAL_MEDIAN * np.exp(syn.LOGNORMAL_BETA * -1.6448536269514722)
+    assert targets[0]["interval"][0] <= true_5 <= targets[0]["interval"][1]
+    seeds = [e["seeds"] for e in row["evaluations"]]
+    assert max(seeds) <= 60 and max(seeds) > 10 and row["seeds"] == max(seeds)
+    for t in targets:  # found, or every lattice neighbour of its wind speed has max_seeds
+        if not t["converged"]:
+            near = [e["seeds"] for e in row["evaluations"]
+                    if abs(e["wind_speed"] - t["wind_speed"]) <= 1.0 + 1e-9]  # fmt: skip
+            assert near and min(near) == 60
+        else:
+            assert t["interval"][1] - t["interval"][0] <= 2.0
+    for e in row["evaluations"]:  # the counts are the synthetic model's, seed by seed
+        exceeded = sum(syn.threshold(syn.LOGNORMAL_SPEED, s) < e["wind_speed"]
+                       for s in range(1, e["seeds"] + 1))  # fmt: skip
+        assert e["exceeded"] == exceeded
+    assert (out / "plots" / "fragility.png").stat().st_size > 10_000
+    assert "probability of exceedance" in result.stdout
+    syn.calls.clear()
+    again = wvb_cli("critical", synthetic(PROBABILITY, "p.toml"), "-o", out, "--scheduler",
+                    scheduler)  # fmt: skip
+    assert again.exit_code == 0 and not syn.calls  # resumed: the same cases, all found
+    assert json.loads((out / "critical.json").read_text()) == [row]
