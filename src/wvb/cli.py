@@ -198,6 +198,10 @@ _study_command(
     "critical",
     "The critical wind speed for each grid point and criterion, and the safety envelope.",
 )
+_study_command(
+    "rules",
+    "A wind-warning table (permitted train speed per band of wind) from a probability study.",
+)
 
 
 @app.command()

@@ -295,3 +295,47 @@ def write_fragility_plot(rows: list[dict[str, Any]], keys: Sequence[str], path: 
     )
     fig.tight_layout()
     return _save(fig, Path(path))
+
+
+def write_rules_plot(rules: dict[str, Any], rows: list[dict[str, Any]], path: Path) -> Path:
+    """The probability of exceedance in one crossing over train speed and mean wind (contours of
+    the governing criterion's fitted curves, linear between the study's speeds) and the rule's
+    permitted speed per wind band as steps."""
+    from scipy.special import ndtr
+
+    speeds = sorted({float(r["train.speed_kmh"]) for r in rows})
+    lo, hi = rows[0]["wind_range"]
+    wind = np.linspace(max(lo, 1e-3), hi, 300)
+    prob = np.zeros((len(speeds), wind.size))
+    for row in rows:
+        k = speeds.index(float(row["train.speed_kmh"]))
+        fit = row.get("fragility")
+        if fit:
+            p = ndtr(np.log(wind / fit["median"]) / fit["beta"])
+        else:
+            p = np.full(wind.size, 1.0 if row["bracket"] == "below" else 0.0)
+        prob[k] = np.maximum(prob[k], p)
+    fig = Figure(figsize=(6.4, 4.2))
+    ax = fig.add_subplot(1, 1, 1)
+    if len(speeds) > 1:
+        filled = ax.contourf(wind, speeds, prob, levels=np.linspace(0, 1, 11), cmap="Reds",
+                             alpha=0.8)  # fmt: skip
+        fig.colorbar(filled, ax=ax, label="P(exceedance in one crossing) [-]")
+        lines = ax.contour(wind, speeds, prob, levels=[rules["target"]], colors="k",
+                           linewidths=1.0)  # fmt: skip
+        ax.clabel(lines, fmt=lambda p: f"p = {p:g}", fontsize=7)
+    for band in rules["rows"]:
+        permitted = band["max_train_speed_kmh"]
+        y = 0.0 if permitted is None else permitted
+        ax.plot([band["wind_from"], band["wind_to"]], [y, y], color="C0", lw=2.5)
+    ax.plot([], [], color="C0", lw=2.5, label=f"permitted speed at p = {rules['target']:g} "
+            f"({100 * rules['confidence']:.0f} % confidence; 0: stop)")  # fmt: skip
+    ax.set_xlabel(f"mean wind speed [m/s] ({rules['wind']})")
+    ax.set_ylabel("train speed [km/h]")
+    ax.set_ylim(0, max(speeds) * 1.08)
+    ax.set_xlim(lo, max(hi, rules["rows"][-1]["wind_to"]))
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="lower left")
+    ax.set_title("Wind-warning rule: permitted train speed per band of mean wind", fontsize=10)
+    fig.tight_layout()
+    return _save(fig, Path(path))

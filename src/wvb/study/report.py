@@ -206,3 +206,52 @@ def write_critical_report(
 ) -> Path:
     """Write `wvb critical`'s report.html atomically."""
     return write_text(path, critical_report(plan, rows, keys, plots))
+
+
+def rules_report(plan: StudyPlan, rules: dict, plots: Mapping[str, Path]) -> str:
+    """The HTML text of `wvb rules`' report: the table, its plot and how it was drawn."""
+    anemometer = "anemometer_height" in rules
+    header = ["mean wind from [m/s]", "to [m/s]", "highest permitted train speed [km/h]"]
+    if anemometer:
+        header += [f"at the anemometer ({rules['anemometer_height']:g} m) from [m/s]", "to [m/s]"]
+    body_rows = [
+        [b["wind_from"], b["wind_to"],
+         "stop" if b["max_train_speed_kmh"] is None else b["max_train_speed_kmh"],
+         *([b["anemometer_from"], b["anemometer_to"]] if anemometer else [])]
+        for b in rules["rows"]
+    ]  # fmt: skip
+    classes = ["fail" if b["max_train_speed_kmh"] is None else "pass" for b in rules["rows"]]
+    speed_rows = [
+        [s["train_speed_kmh"], s["governing_criterion"], s["wind_speed"],
+         None if s["interval"] is None else "{:.4g} - {:.4g}".format(*s["interval"]), s["allowed"]]
+        for s in rules["speeds"]
+    ]  # fmt: skip
+    parts = [
+        f"<h1>Wind-warning rule: {escape(plan.path.stem)}</h1>",
+        f"<p>Base scenario: {escape(plan.base.title or plan.study.scenario)}. Wind: "
+        f"{escape(rules['wind'])}. A band permits the highest train speed of the study at which, "
+        f"and at every slower speed, the probability that one crossing exceeds a criterion's limit "
+        f"stays below {rules['target']:g} up to the band's upper edge, at the lower end of the "
+        f"{100 * rules['confidence']:.0f} % interval of that wind speed (docs/studies.md).</p>",
+        table(header, body_rows, classes),
+        *(figure_html(stem, path) for stem, path in plots.items()),
+        "<h2>The allowed wind per train speed</h2>",
+        table(
+            [
+                "train speed [km/h]",
+                "governing criterion",
+                f"wind at p = {rules['target']:g} [m/s]",
+                "interval [m/s]",
+                "allowed up to [m/s]",
+            ],
+            speed_rows,
+        ),  # fmt: skip
+        "<h2>The study</h2>",
+        f"<pre>{escape(plan.text)}</pre>",
+    ]
+    body = "\n".join(parts)
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f"<title>wvb rules {escape(plan.path.stem)}</title><style>{STYLE}</style></head>"
+        f"<body>\n{body}\n</body></html>\n"
+    )

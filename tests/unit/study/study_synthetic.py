@@ -24,18 +24,25 @@ calls: Counter[str] = Counter()  # case calls by (wind, speed, seed), to see wha
 _lock = threading.Lock()
 
 
-LOGNORMAL_SPEED = 555.0  # [km/h] a train speed whose threshold is lognormal over the seeds ...
+LOGNORMAL_SPEED = 455.0  # [km/h] a train speed whose threshold is lognormal over the seeds ...
 LOGNORMAL_MEDIAN, LOGNORMAL_BETA = 30.0, 0.1  # ... with this median [m/s] and log-deviation
 
 
+def lognormal_median(speed_kmh: float) -> float:
+    """[m/s] The median threshold from LOGNORMAL_SPEED on: LOGNORMAL_MEDIAN there, falling as
+    1 / sqrt(speed)."""
+    return LOGNORMAL_MEDIAN * (LOGNORMAL_SPEED / speed_kmh) ** 0.5
+
+
 def threshold(speed_kmh: float, seed: int) -> float:
-    """[m/s] The wind at which the offload factor of a run reaches its limit: at LOGNORMAL_SPEED
-    a draw of a lognormal threshold (seed by seed), else a smooth function of the seed."""
-    if speed_kmh == LOGNORMAL_SPEED:
+    """[m/s] The wind at which the offload factor of a run reaches its limit: from
+    LOGNORMAL_SPEED on, a draw of a lognormal threshold (seed by seed), else a smooth function of
+    the seed."""
+    if speed_kmh >= LOGNORMAL_SPEED:
         import numpy as np
 
         z = np.random.default_rng([seed, 7]).standard_normal()
-        return LOGNORMAL_MEDIAN * float(np.exp(LOGNORMAL_BETA * z))
+        return lognormal_median(speed_kmh) * float(np.exp(LOGNORMAL_BETA * z))
     return (25.0 + speed_kmh / 20.0) / (1.0 + 0.02 * (seed - 1)) ** 0.5
 
 

@@ -302,3 +302,34 @@ def test_critical_probability_fits_the_known_lognormal_and_seeds_where_it_decide
                     scheduler)  # fmt: skip
     assert again.exit_code == 0 and not syn.calls  # resumed: the same cases, all found
     assert json.loads((out / "critical.json").read_text()) == [row]
+
+
+def test_wvb_rules_end_to_end_on_synthetic_runs(synthetic, scheduler, wvb_cli, tmp_path):
+    """A probability study of two train speeds (lognormal thresholds, medians 30 and 26.2 m/s):
+    `wvb rules` runs the search itself, then reads its critical.json again."""
+    study = synthetic(
+        'scenario = "base.toml"\nseeds = 10\n[grid]\n"train.speed_kmh" = '
+        f"[{syn.LOGNORMAL_SPEED}, 595.0]\n[critical]\nwind_range = [10.0, 60.0]\n"
+        'tolerance = 2.0\ncriteria = ["offload_factor"]\nstatistic = "probability"\n'
+        "targets = [0.05, 0.5]\nmax_seeds = 40\n[rules]\ntarget = 0.05\n"
+        "wind_bands = [0.0, 15.0, 20.0, 25.0, 30.0]\nanemometer_height = 10.0\n",
+        "rules.toml",
+    )
+    out = tmp_path / "out"
+    first = wvb_cli("rules", study, "-o", out, "--scheduler", scheduler)
+    assert first.exit_code == 0, first.stderr
+    assert "running the search" in first.stderr
+    rules = json.loads((out / "rules.json").read_text())
+    speeds = [b["max_train_speed_kmh"] for b in rules["rows"]]
+    allowed = {s["train_speed_kmh"]: s["allowed"] for s in rules["speeds"]}
+    by_hand = []
+    for edge in (15.0, 20.0, 25.0, 30.0):
+        ok = [v for v in (syn.LOGNORMAL_SPEED, 595.0) if allowed[v] >= edge]
+        by_hand.append(None if syn.LOGNORMAL_SPEED not in ok else max(ok))
+    assert speeds == by_hand and speeds[0] == 595.0 and speeds[-1] is None
+    assert "anemometer_from" in rules["rows"][0]
+    assert (out / "plots" / "rules.png").stat().st_size > 10_000
+    assert (out / "rules.html").is_file() and (out / "critical.json").is_file()
+    again = wvb_cli("rules", study, "-o", out, "--scheduler", scheduler)
+    assert again.exit_code == 0 and "running the search" not in again.stderr
+    assert json.loads((out / "rules.json").read_text()) == rules
