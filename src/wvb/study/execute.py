@@ -68,6 +68,39 @@ def error_record(exc: BaseException) -> dict[str, Any]:
     return {"message": f"{type(exc).__name__}: {exc}", "kind": "internal", "exit_code": 1}
 
 
+_MALLOC_SET = False
+
+
+def keep_freed_memory() -> None:
+    """In a process started with MALLOC_TRIM_THRESHOLD_ (Dask's nanny sets 65536), give glibc's
+    malloc back the thresholds that let it reuse freed memory (64 MiB for mmap, 128 MiB for
+    trimming), once per process.
+
+    A fixed trim threshold also fixes the mmap threshold at 128 KiB: every array larger than that
+    is then mapped afresh and faulted in page by page, which tripled a rigid-track case's time
+    (2.2 to 7 s on this project's 2-core machine). Elsewhere (no glibc, no variable) it does
+    nothing.
+    """
+    global _MALLOC_SET
+    if _MALLOC_SET:
+        return
+    _MALLOC_SET = True
+    import os
+    import sys
+
+    if "MALLOC_TRIM_THRESHOLD_" not in os.environ or not sys.platform.startswith("linux"):
+        return
+    import ctypes
+
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:
+        return
+    m_trim_threshold, m_mmap_threshold = -1, -3  # glibc's malloc.h
+    libc.mallopt(m_mmap_threshold, 64 * 2**20)
+    libc.mallopt(m_trim_threshold, 128 * 2**20)
+
+
 def run_case(scenario: Scenario) -> Outcome:
     """Run one case: `wvb.simulate` then `wvb.summarize` (in a Dask worker).
 
@@ -80,6 +113,7 @@ def run_case(scenario: Scenario) -> Outcome:
     import wvb
     from wvb.solve.plan import plan_run
 
+    keep_freed_memory()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
@@ -115,7 +149,15 @@ def dask_client(scheduler: str | None, workers: int, dashboard: bool = False) ->
         with client:
             yield client
         return
+    import dask
+
+    environ = {
+        k: v
+        for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
+        if k != "MALLOC_TRIM_THRESHOLD_"  # see keep_freed_memory
+    }
     with (
+        dask.config.set({"distributed.nanny.pre-spawn-environ": environ}),
         LocalCluster(
             n_workers=workers,
             threads_per_worker=1,

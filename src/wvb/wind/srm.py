@@ -101,6 +101,13 @@ def closed_form_factor(neighbour_coherence: NDArray[np.float64], n_point: int) -
     return g
 
 
+def fft_threads() -> int:
+    """[-] Threads of the field's FFTs: `OMP_NUM_THREADS` where it is set (Dask's workers run
+    with 1, one case per core), else every core."""
+    given = os.environ.get("OMP_NUM_THREADS", "")
+    return int(given) if given.isdigit() and int(given) > 0 else (os.cpu_count() or 1)
+
+
 def superpose(
     column: Column, grid: FrequencyGrid, n_time: int, start: int = 0
 ) -> NDArray[np.float64]:
@@ -128,7 +135,7 @@ def superpose(
     out = np.zeros((n, n_time))
     buf = np.zeros((n, big_m), dtype=np.complex128)
     cos_work, sin_work = np.empty(n_time), np.empty(n_time)
-    workers = os.cpu_count() or 1
+    workers = fft_threads()
     for m in range(n):
         block = buf[: n - m]
         column(m, block)
