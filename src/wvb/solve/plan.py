@@ -61,10 +61,17 @@ class SharedParts:
     size: int = 4
     _store: dict[str, OrderedDict] = field(default_factory=dict)
 
-    def get(self, kind: str, key: str, build: Callable[[], Any]) -> Any:
-        """The part `kind` under `key`, built by `build()` the first time."""
+    def get(
+        self,
+        kind: str,
+        key: str,
+        build: Callable[[], Any],
+        serves: Callable[[Any], bool] | None = None,
+    ) -> Any:
+        """The part `kind` under `key`, built by `build()` the first time (and again when the
+        kept one does not serve, `serves(kept)` false: it is then replaced)."""
         store = self._store.setdefault(kind, OrderedDict())
-        if key in store:
+        if key in store and (serves is None or serves(store[key])):
             store.move_to_end(key)
             return store[key]
         value = build()
@@ -85,10 +92,13 @@ class RunPlan:
         self.scenario = scenario
         self._shared = shared
 
-    def _shared_part(self, kind: str, key: str, build: Callable[[], Any]) -> Any:
+    def _shared_part(
+        self, kind: str, key: str, build: Callable[[], Any], serves: Callable[[Any], bool] | None
+        = None,
+    ) -> Any:  # fmt: skip
         if self._shared is None:
             return build()
-        return self._shared.get(kind, key, build)
+        return self._shared.get(kind, key, build, serves)
 
     @cached_property
     def external_bridge(self) -> bool:
@@ -283,14 +293,21 @@ class RunPlan:
     @cached_property
     def wind_field(self):
         """The `WindField` along the deck, from -`spin_up` to the run's duration."""
-        from wvb.wind.field import build_wind_field
+        from wvb.wind.field import build_wind_field, record_prefix
 
         s = self.scenario
         length, height = self.deck.length, self.wind_height
+        duration, lead = self.wind_duration, self.spin_up
+        key = json.dumps([_section_key(s.wind), s.seed, length, height, lead])
+
+        def build():
+            return build_wind_field(s.wind, s.seed, length, height, duration, lead)
+
         with stage("wind field"):
-            return build_wind_field(
-                s.wind, s.seed, length, height, self.wind_duration, self.spin_up
-            )
+            # a longer record of the same field holds this one as its first samples, bit for
+            # bit: the cases of a study at slower train speeds share it
+            field = self._shared_part("wind", key, build, lambda kept: kept.time[-1] >= duration)
+            return record_prefix(field, duration)
 
     @cached_property
     def irregularity(self):

@@ -7,10 +7,10 @@ it names the wind speeds and seed counts it needs next, or gives the answer, so 
 study asks for the same cases and finds them done. It evaluates the bracketing scan (the bounds of
 `wind_range` and the grid's wind speeds between them) with the study's `seeds`, fits the
 lognormal fragility to every count (`wvb.study.fragility`), and, while a target's confidence
-interval is wider than `tolerance`, adds `seeds` more seeds at the fitted wind speed of that
-target, rounded to a lattice of tolerance / 2 (or at a lattice neighbour once a wind speed has
-`max_seeds`). A target whose neighbourhood has `max_seeds` everywhere stops there, its interval
-wider than asked (`converged` false).
+interval is wider than `tolerance`, doubles the seeds (at least `seeds` more) at the fitted wind
+speed of that target, rounded to a lattice of tolerance / 2, or at both lattice neighbours once
+that wind speed has `max_seeds`. A target whose neighbourhood has `max_seeds` everywhere stops
+there, its interval wider than asked (`converged` false).
 """
 
 from __future__ import annotations
@@ -128,12 +128,15 @@ def probability_step(
         if narrow:
             continue
         centre = lattice(wind, step, wind_range)
-        for candidate in (centre, centre + step, centre - step):
-            candidate = lattice(candidate, step, wind_range)
-            have = known[candidate].seeds if candidate in known else 0
-            have = max(have, needed.get(candidate, 0))
-            if have < max_seeds:
-                needed[candidate] = min(have + batch, max_seeds)
+        for ring in ((centre,), (centre - step, centre + step)):
+            more = {}
+            for candidate in (lattice(c, step, wind_range) for c in ring):
+                have = max(known[candidate].seeds if candidate in known else 0,
+                           needed.get(candidate, 0))  # fmt: skip
+                if have < max_seeds:
+                    more[candidate] = min(max(2 * have, have + batch), max_seeds)
+            if more:
+                needed.update(more)
                 break
     if needed:
         return needed

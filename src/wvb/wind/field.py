@@ -165,6 +165,19 @@ def build_wind_field(
     return _frozen(WindField(time, x, u, w, wind.mean_speed, model, grid))
 
 
+def record_prefix(field: WindField, duration: float) -> WindField:
+    """The field's record up to the first sample at or after `duration` [s] (as
+    `build_wind_field` would give it for that duration: the SRM sum at a sample does not depend
+    on the record's length); the field itself when it ends there."""
+    n = int(np.searchsorted(field.time, duration - 1e-9 * field.dt)) + 1
+    if n >= field.time.size:
+        return field
+    return _frozen(
+        WindField(field.time[:n], field.station_x, field.u[:n], field.w[:n], field.mean_speed,
+                  field.model, field.grid)
+    )  # fmt: skip
+
+
 def from_start(field: WindField) -> WindField:
     """The record from t = 0 on (a field without a lead is returned as it is)."""
     k = int(np.searchsorted(field.time, 0.0))
