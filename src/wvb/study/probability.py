@@ -9,8 +9,9 @@ study asks for the same cases and finds them done. It evaluates the bracketing s
 lognormal fragility to every count (`wvb.study.fragility`), and, while a target's confidence
 interval is wider than `tolerance`, doubles the seeds (at least `seeds` more) at the fitted wind
 speed of that target, rounded to a lattice of tolerance / 2, or at both lattice neighbours once
-that wind speed has `max_seeds`. A target whose neighbourhood has `max_seeds` everywhere stops
-there, its interval wider than asked (`converged` false).
+that wind speed has `max_seeds`. A target stops, its interval wider than asked (`converged`
+false), once the wind speeds within `tolerance` of its estimate hold `max_seeds` seeds between
+them: the budget of one wind speed, spent where the target is.
 """
 
 from __future__ import annotations
@@ -126,6 +127,9 @@ def probability_step(
         narrow = hi - lo <= tolerance
         found.append(Target(p, wind, (lo, hi), narrow))
         if narrow:
+            continue
+        near = sum(c.seeds for u, c in known.items() if abs(u - wind) <= tolerance + 1e-9)
+        if near >= max_seeds:  # its neighbourhood's seeds are spent
             continue
         centre = lattice(wind, step, wind_range)
         for ring in ((centre,), (centre - step, centre + step)):

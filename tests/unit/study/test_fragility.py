@@ -65,7 +65,7 @@ def test_a_step_in_the_data_is_a_steep_curve_between_its_winds():
 def test_adaptive_seeding_stops_when_narrow_and_never_passes_max_seeds(max_seeds, tolerance):
     """The search run to its end on Bernoulli draws of a known fragility: it ends within a
     bounded number of rounds, with no wind speed above max_seeds, and each target either no
-    wider than the tolerance or with every lattice neighbour at max_seeds."""
+    wider than the tolerance or with max_seeds seeds within the tolerance of it."""
     rng = np.random.default_rng(int(max_seeds + 10 * tolerance))
     thresholds = MEDIAN * np.exp(BETA * rng.standard_normal(max_seeds))  # seed by seed
     known: dict[float, Counts] = {}
@@ -86,5 +86,5 @@ def test_adaptive_seeding_stops_when_narrow_and_never_passes_max_seeds(max_seeds
             assert width <= tolerance
         else:
             near = [c.seeds for u, c in known.items()
-                    if abs(u - target.wind_speed) <= tolerance]  # fmt: skip
-            assert near and max(near) == max_seeds
+                    if abs(u - target.wind_speed) <= tolerance + 1e-9]  # fmt: skip
+            assert sum(near) >= max_seeds
