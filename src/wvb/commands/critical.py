@@ -84,25 +84,25 @@ def _table(rows: list[dict], keys: list[str], statistic: str) -> Table:
 def _probability_table(rows: list[dict], keys: list[str]) -> Table:
     confidence = rows[0].get("confidence", 0.9) if rows else 0.9
     table, _ = grid_table(
-        f"mean wind speed \\[m/s] at each probability of exceedance in one crossing "
-        f"({100 * confidence:.0f} % interval)",
-        keys, ["criterion", "limit", "targets", "median", "beta", "seeds", "bracket"],
+        "mean wind speed \\[m/s] at each probability of exceedance in one crossing "
+        f"({100 * confidence:.0f} % interval; * wider than the tolerance)",
+        keys, ["criterion", "p", "wind", "interval", "median", "beta", "seeds", "bracket"],
     )  # fmt: skip
     for row in rows:
         fit = row.get("fragility")
-        targets = "; ".join(
-            f"{t['probability']:g}: {t['wind_speed']:.3g} "
-            f"({t['interval'][0]:.3g}-{t['interval'][1]:.3g})" + ("" if t["converged"] else " *")
-            for t in row.get("targets", [])
-        )  # fmt: skip
-        table.add_row(
-            *(str(row[k]) for k in keys),
-            row["criterion"],
-            "-" if row["limit"] is None else f"{row['limit']:.4g}",
-            targets or "-",
-            "-" if not fit else f"{fit['median']:.3g}",
-            "-" if not fit else f"{fit['beta']:.2g}",
-            str(row["seeds"]),
-            row["bracket"],
-        )
+        for t in row.get("targets") or [None]:
+            table.add_row(
+                *(str(row[k]) for k in keys),
+                row["criterion"],
+                "-" if t is None else f"{t['probability']:g}",
+                "-" if t is None else f"{t['wind_speed']:.3g}",
+                "-"
+                if t is None
+                else f"{t['interval'][0]:.3g}-{t['interval'][1]:.3g}"
+                + ("" if t["converged"] else " *"),
+                "-" if not fit else f"{fit['median']:.3g}",
+                "-" if not fit else f"{fit['beta']:.2g}",
+                str(row["seeds"]),
+                row["bracket"],
+            )
     return table
