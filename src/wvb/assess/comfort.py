@@ -16,9 +16,11 @@ spends on the bridge (a record shorter than 5 s is one window) and says so in do
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.fft
 from numpy.typing import ArrayLike, NDArray
 
 WINDOW = 5.0  # [s] EN 12299 r.m.s. window
@@ -101,10 +103,19 @@ def weighted_acceleration(accel: ArrayLike, fs: float, name: str) -> NDArray[np.
     a = np.asarray(accel, dtype=np.float64).ravel()
     if a.size == 0:
         return a.copy()
-    n = a.size + int(np.ceil(PAD * fs))
-    spectrum = np.fft.rfft(a, n)
-    spectrum *= weighting_response(np.fft.rfftfreq(n, d=1.0 / fs), name)
-    return np.fft.irfft(spectrum, n)[: a.size]
+    n = scipy.fft.next_fast_len(a.size + int(np.ceil(PAD * fs)), real=True)
+    spectrum = scipy.fft.rfft(a, n)
+    spectrum *= _response_on_grid(n, float(fs), name)
+    return scipy.fft.irfft(spectrum, n)[: a.size]
+
+
+@functools.lru_cache(maxsize=8)
+def _response_on_grid(n: int, fs: float, name: str) -> NDArray[np.complex128]:
+    """The weighting's response at the n-point real FFT's frequencies (shared by the floor
+    points and cars of a run, which have one length and rate), read-only."""
+    response = weighting_response(scipy.fft.rfftfreq(n, d=1.0 / fs), name)
+    response.flags.writeable = False
+    return response
 
 
 def window_rms(weighted: NDArray[np.float64], fs: float, step: float | None) -> NDArray[np.float64]:

@@ -277,10 +277,11 @@ def deck_envelope(basis, monitors, modal_q, modal_a, time, mask) -> xr.Dataset:
         best = np.zeros(shapes.shape[1])
         when = np.zeros(shapes.shape[1])
         for k0 in range(0, history.shape[0], ENVELOPE_CHUNK):
-            block = np.abs(history[k0 : k0 + ENVELOPE_CHUNK] @ shapes)
-            block[~mask[k0 : k0 + ENVELOPE_CHUNK]] = 0.0
-            i = block.argmax(axis=0)
-            value = block[i, np.arange(block.shape[1])]
+            # (point, time): the search runs along contiguous rows
+            block = np.abs(shapes.T @ history[k0 : k0 + ENVELOPE_CHUNK].T)
+            block[:, ~mask[k0 : k0 + ENVELOPE_CHUNK]] = 0.0
+            i = block.argmax(axis=1)
+            value = block[np.arange(block.shape[0]), i]
             better = value > best
             best[better], when[better] = value[better], time[k0 + i[better]]
         parts[name] = (best.reshape(x.size, 3), when.reshape(x.size, 3))
