@@ -60,3 +60,17 @@ def test_wvb_rules_needs_a_probability_study(write_toml, wvb_cli, tmp_path):
     result = wvb_cli("rules", study, "-o", tmp_path / "o")
     assert result.exit_code == 2 and "critical.statistic: `wvb rules` needs 'probability'" in \
         result.stderr  # fmt: skip
+
+
+def test_a_criterion_never_exceeded_allows_the_range_and_a_failed_search_is_named():
+    from wvb.errors import ScenarioError
+
+    above = {"criterion": "offload_factor", "train.speed_kmh": 300.0, "bracket": "above",
+             "wind_range": [10.0, 60.0], "evaluations": []}  # fmt: skip
+    below = {**above, "train.speed_kmh": 400.0, "bracket": "below"}
+    rules = rules_table([_row(100.0, 40.0), above, below], 0.05, [0.0, 30.0, 60.0, 70.0], 0.9)
+    # 100 km/h allows 33.9 m/s, 300 km/h the range's top (60), 400 km/h nothing
+    assert [b["max_train_speed_kmh"] for b in rules["rows"]] == [300.0, None, None]
+    failed = {**above, "bracket": "failed", "error": {"case": "c1", "message": "diverged"}}
+    with pytest.raises(ScenarioError, match="failed .c1.; no rule can be drawn"):
+        rules_table([failed], 0.05, [0.0, 30.0], 0.9)
