@@ -75,15 +75,15 @@ def _run_child(request: Path, output: Path, timeout: float | None, name: str) ->
             raise ScenarioError(
                 f"bridge.script: {name} failed: it ran longer than bridge.timeout = {timeout:g} s"
             ) from None
-        finally:
-            if child.poll() is None:  # the time limit, or wvb itself interrupted
-                _kill_group(child)
+        finally:  # the time limit, wvb itself interrupted, or what the script left running
+            _kill_group(child)
 
 
 def _kill_group(child: subprocess.Popen) -> None:
+    """Kill the child's session (its own process group), whatever is left of it."""
     try:
         os.killpg(child.pid, signal.SIGKILL)
-    except ProcessLookupError:
+    except (ProcessLookupError, PermissionError):
         pass
     child.wait()
 

@@ -91,6 +91,8 @@ def _stored_rows(path: Path, plan) -> list[dict] | None:
             and r.get("tolerance") == crit.tolerance
             and r.get("confidence") == crit.confidence
             and r.get("criterion") in crit.criteria
+            and [t.get("probability") for t in r.get("targets", [])] in ([], list(crit.targets))
+            and r.get("seeds", 0) <= crit.max_seeds
             for r in rows
         )
         and {float(r.get("train.speed_kmh", -1)) for r in rows} == speeds

@@ -77,27 +77,27 @@ class Fragility:
 
         logs = np.log(self.wind)
         return (
-            float(np.exp(_crossing(gap, theta, float(logs.min()) - SPAN))),
-            float(np.exp(_crossing(gap, theta, float(logs.max()) + SPAN))),
+            float(np.exp(_crossing(gap, theta, min(theta, float(logs.min())) - SPAN))),
+            float(np.exp(_crossing(gap, theta, max(theta, float(logs.max())) + SPAN))),
         )
 
     def beta_interval(self) -> tuple[float, float]:
         """[-] The confidence interval of beta (profile likelihood over mu), within the bounds."""
         logs = np.log(self.wind)
+        mu = float(np.log(self.median))
+        bounds = (min(mu, float(logs.min())) - SPAN, max(mu, float(logs.max())) + SPAN)
 
         def profile(log_beta: float) -> float:
             beta = float(np.exp(log_beta))
             return -optimize.minimize_scalar(
                 lambda mu: -_log_likelihood(mu, beta, logs, self.exceeded, self.seeds),
-                bounds=(float(logs.min()) - SPAN, float(logs.max()) + SPAN),
+                bounds=bounds,
                 method="bounded",
                 options={"xatol": 1e-8},
             ).fun
 
         here = float(np.log(self.beta))
-        cut = max(profile(here), self.log_likelihood) - 0.5 * float(
-            stats.chi2.ppf(self.confidence, 1)
-        )
+        cut = profile(here) - 0.5 * float(stats.chi2.ppf(self.confidence, 1))
 
         def gap(log_beta: float) -> float:
             return profile(log_beta) - cut
@@ -122,9 +122,12 @@ def _profile(theta: float, z: float, wind: Array, k: Array, n: Array) -> float:
 
 
 def _crossing(gap, start: float, limit: float) -> float:
-    """Where `gap` (>= 0 at `start`) falls to zero between start and limit; limit if it does not."""
+    """Where `gap` (>= 0 at `start`) falls to zero between start and limit; limit if it does not
+    (start itself where the gap is not positive there)."""
     if gap(limit) >= 0.0:
         return limit
+    if gap(start) <= 0.0:
+        return start
     return float(optimize.brentq(gap, start, limit, xtol=1e-6))
 
 

@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from wvb.study.fragility import Fragility, clopper_pearson, fit_fragility
+from wvb.study.fragility import BETA_MAX, Fragility, clopper_pearson, fit_fragility
 
 
 @dataclass(frozen=True, slots=True)
@@ -110,21 +110,28 @@ def probability_step(
         return ProbabilityResult("above", None)
     if known[winds[0]].exceeded == known[winds[0]].seeds and k.sum() == n.sum():
         return ProbabilityResult("below", None)
-    try:
-        fit = fit_fragility(np.array(winds), k, n, confidence)
-    except ValueError as exc:  # exceeded at zero wind
-        return ProbabilityResult("failed", None, error={"case": "-", "message": str(exc)})
-    assert fit is not None  # both outcomes are present
     wind_range = (float(scan[0]), float(scan[-1]))
     step = tolerance / 2.0
     middle = _bisection(known, step, wind_range)
     if middle is not None:
         return {middle: batch}
+    try:
+        fit = fit_fragility(np.array(winds), k, n, confidence)
+    except ValueError as exc:  # exceeded at zero wind
+        return ProbabilityResult("failed", None, error={"case": "-", "message": str(exc)})
+    if fit is None:  # every crossing at a positive wind exceeds: no lower wind to look at
+        return ProbabilityResult("below", None)
+    if fit.beta >= BETA_MAX * (1.0 - 1e-6):
+        message = (
+            "the exceedances do not rise with the wind (the lognormal fit ends at beta = "
+            f"{BETA_MAX:g}): no fragility curve describes them"
+        )
+        return ProbabilityResult("failed", None, error={"case": "-", "message": message})
     needed: dict[float, int] = {}
     found = []
     for p in targets:
         wind, (lo, hi) = fit.wind_at(p), fit.wind_interval(p)
-        narrow = hi - lo <= tolerance
+        narrow = hi - lo <= tolerance and wind_range[0] <= wind <= wind_range[1]
         found.append(Target(p, wind, (lo, hi), narrow))
         if narrow:
             continue

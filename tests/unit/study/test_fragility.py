@@ -88,3 +88,23 @@ def test_adaptive_seeding_stops_when_narrow_and_never_passes_max_seeds(max_seeds
             near = [c.seeds for u, c in known.items()
                     if abs(u - target.wind_speed) <= tolerance + 1e-9]  # fmt: skip
             assert sum(near) >= max_seeds
+
+
+def test_edge_counts_end_in_an_answer_not_an_error():
+    """Cases a review found: zero wind safe and every other wind exceeded (a bisection towards
+    zero, then `below`); counts that fall with the wind (`failed`, said so); intervals that
+    hold their estimate however far it lies; beta's interval where the median lies far outside
+    the data."""
+    known = {0.0: Counts(0, 10), 10.0: Counts(10, 10), 60.0: Counts(10, 10)}
+    step = probability_step([0.0, 10.0, 60.0], 0.5, [0.5], 10, 100, 0.9, known)
+    assert step == {5.0: 10}
+    falling = probability_step([10.0, 60.0], 0.5, (0.05,), 10, 10, 0.9,
+                               {10.0: Counts(9, 10), 60.0: Counts(8, 10)})  # fmt: skip
+    assert falling.bracket == "failed" and "do not rise with the wind" in falling.error["message"]
+    fit = fit_fragility(np.array([9.0, 34.0]), np.array([11, 24]), np.array([20, 40]))
+    for p in (0.001, 0.5, 0.999):
+        lo, hi = fit.wind_interval(p)
+        assert lo <= fit.wind_at(p) * (1 + 1e-9) and fit.wind_at(p) <= hi * (1 + 1e-9)
+    far = fit_fragility(np.array([28.0, 29.0]), np.array([37, 18]), np.array([40, 20]))
+    lo, hi = far.beta_interval()
+    assert lo <= far.beta <= hi
