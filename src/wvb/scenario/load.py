@@ -13,7 +13,7 @@ from wvb.errors import ScenarioError
 from wvb.scenario.base import dotted
 from wvb.scenario.bridge import BRIDGE_MODELS
 from wvb.scenario.model import Scenario
-from wvb.scenario.paths import expand, file_problem
+from wvb.scenario.paths import MISSING, file_problem, user_path
 
 BUILTIN_PACKAGE = "wvb.scenarios"
 REFERENCE_SCENARIO = "hongyancun-ice3"
@@ -67,18 +67,15 @@ def _depth(value: Any, level: int = 0) -> int:
 
 def locate(path_or_name: str | Path) -> Path:
     """The file of a scenario given by path or by built-in name."""
-    try:
-        path = expand(path_or_name)
-    except ValueError as exc:
-        raise ScenarioError(str(exc)) from None
-    problem = file_problem(path)
+    path = user_path(path_or_name)
+    problem = file_problem(path, "scenario file")
     if problem is None:
         return path.resolve()
     name = str(path_or_name)
     if name in builtin_names():
         return builtin_dir() / f"{name}.toml"
-    if path.suffix == ".toml" or path.parent != Path(".") or problem != "no such file":
-        raise ScenarioError(f"{path}: {problem.replace('file', 'scenario file', 1)}")
+    if path.suffix == ".toml" or path.parent != Path(".") or not problem.startswith(MISSING):
+        raise ScenarioError(f"{path}: {problem}")
     known = ", ".join(builtin_names())
     raise ScenarioError(
         f"{name}: neither a scenario file nor a built-in scenario (built-in: {known})"

@@ -16,17 +16,31 @@ def expand(value: str | Path) -> Path:
             from None  # fmt: skip
 
 
-def file_problem(path: Path) -> str | None:
-    """Why `path` is not a regular file to read (None when it is one), in a few words."""
+def user_path(value: str | Path) -> Path:
+    """`expand` for a command's argument: an unknown user or home is a ScenarioError."""
+    from wvb.errors import ScenarioError
+
+    try:
+        return expand(value)
+    except ValueError as exc:
+        raise ScenarioError(str(exc)) from None
+
+
+MISSING = "no such"  # how the reason of a path that does not exist begins
+
+
+def file_problem(path: Path, kind: str = "file") -> str | None:
+    """Why `path` is not a regular file to read (None when it is one), in a few words naming it
+    `kind` ("file", "scenario file", ...); a path that does not exist begins with MISSING."""
     if len(path.name.encode()) > NAME_MAX:
-        return f"the file name is longer than {NAME_MAX} bytes ({path.name[:40]}...)"
+        return f"the {kind} name is longer than {NAME_MAX} bytes ({path.name[:40]}...)"
     try:
         if path.is_file():
             return None
         if path.is_dir():
-            return "a folder, not a file"
+            return f"a folder, not a {kind}"
         if path.exists():
-            return "not a regular file (a device, pipe or socket)"
+            return f"not a regular {kind} (a device, pipe or socket)"
     except OSError as exc:  # a component too long, a loop of links, no permission
         return f"cannot be looked up ({exc.strerror or type(exc).__name__})"
-    return "no such file"
+    return f"{MISSING} {kind}"

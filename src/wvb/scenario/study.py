@@ -19,7 +19,7 @@ from wvb.errors import ScenarioError
 from wvb.scenario.base import Section, key_error
 from wvb.scenario.criteria import CRITERIA
 from wvb.scenario.load import builtin_names, format_validation_error, read_toml
-from wvb.scenario.paths import expand, file_problem
+from wvb.scenario.paths import MISSING, expand, file_problem, user_path
 
 BUILTIN_STUDIES = "wvb.studies"
 WIND_KEY = "wind.mean_speed"
@@ -257,17 +257,14 @@ class StudyFile(Section):
 
 def locate_study(path_or_name: str | Path) -> Path:
     """The file of a study given by path or by the name of a shipped study."""
-    try:
-        path = expand(path_or_name)
-    except ValueError as exc:
-        raise ScenarioError(str(exc)) from None
-    problem = file_problem(path)
+    path = user_path(path_or_name)
+    problem = file_problem(path, "study file")
     if problem is None:
         return path.resolve()
     if str(path_or_name) in builtin_study_names():
         return builtin_study_dir() / f"{path_or_name}.toml"
-    if problem != "no such file":
-        raise ScenarioError(f"{path}: {problem.replace('file', 'study file', 1)}")
+    if not problem.startswith(MISSING):
+        raise ScenarioError(f"{path}: {problem}")
     shipped = ", ".join(builtin_study_names())
     raise ScenarioError(f"{path}: no such study file (shipped studies: {shipped})")
 

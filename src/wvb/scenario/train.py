@@ -89,9 +89,9 @@ class TrainSection(Section):
             path = expand(value)
             if not path.is_absolute() and base is not None:
                 path = Path(base) / path
-            problem = file_problem(path.resolve())
+            problem = file_problem(path.resolve(), "vehicle file")
             if problem is not None:
-                raise ValueError(f"{problem.replace('file', 'vehicle file', 1)}: {path.resolve()}")
+                raise ValueError(f"{problem}: {path.resolve()}")
             _validate_vehicle_file(str(path.resolve()))
             return str(path.resolve())
         known = ", ".join((*VERIFICATION_VEHICLES, *library_names()))

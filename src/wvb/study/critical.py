@@ -162,24 +162,48 @@ def probability_rows(plan: StudyPlan, runner: Runner) -> list[dict[str, Any]]:
     """The rows of `critical.json` for `statistic = "probability"`: per point of the other axes
     and criterion, the fragility curve and the wind speeds at the target probabilities."""
     crit, batch = plan.study.critical, plan.study.seeds
-    points = search_points(plan)
     scan = scan_speeds(crit.wind_range, plan.study.grid.get(WIND_KEY, ()))
-    known: dict[tuple[int, str], dict[float, Counts]] = {
-        (i, c): {} for i in range(len(points)) for c in crit.criteria
+
+    def step(known: Mapping[float, Counts]) -> dict[float, int] | ProbabilityResult:
+        return probability_step(scan, crit.tolerance, crit.targets, batch, crit.max_seeds,
+                                crit.confidence, known)  # fmt: skip
+
+    def evaluate(group: Sequence[Case], outcomes: Mapping[str, Outcome], criterion: str):
+        j = judge(group, outcomes, criterion, "max")
+        return Counts(count(j.values, j.limit), len(group), j.values, j.limit, j.error)
+
+    def answer(point, criterion, result, known):
+        return _probability_row(plan, point, criterion, result, known)
+
+    return _search_rounds(plan, runner, step, evaluate, answer)
+
+
+def _search_rounds(plan: StudyPlan, runner: Runner, step, evaluate, answer) -> list[Any]:
+    """Every search of a study (a point of the other axes and a criterion) advanced together.
+
+    Each round asks every unfinished search for the wind speeds it needs next, `step(known)`: a
+    mapping of wind speed to the seeds 1..n it needs there, or its answer (anything else); runs
+    all their cases at once; and records `evaluate(cases, outcomes, criterion)` at each speed.
+    The rows are `answer(point, criterion, result, known)`, point by point, criterion by
+    criterion.
+    """
+    criteria = plan.study.critical.criteria
+    points = search_points(plan)
+    known: dict[tuple[int, str], dict[float, Any]] = {
+        (i, c): {} for i in range(len(points)) for c in criteria
     }
-    results: dict[tuple[int, str], ProbabilityResult] = {}
+    results: dict[tuple[int, str], Any] = {}
     for round_ in range(1, 10_000):
         needed: dict[tuple[int, float], int] = {}
-        for (i, criterion), judged in known.items():
-            if (i, criterion) in results:
+        for key, judged in known.items():
+            if key in results:
                 continue
-            step = probability_step(scan, crit.tolerance, crit.targets, batch, crit.max_seeds,
-                                    crit.confidence, judged)  # fmt: skip
-            if isinstance(step, ProbabilityResult):
-                results[(i, criterion)] = step
+            asked = step(judged)
+            if not isinstance(asked, dict):
+                results[key] = asked
                 continue
-            for speed, seeds in step.items():
-                needed[(i, speed)] = max(needed.get((i, speed), 0), seeds)
+            for speed, seeds in asked.items():
+                needed[(key[0], speed)] = max(needed.get((key[0], speed), 0), seeds)
         if not needed:
             break
         cases = {
@@ -188,18 +212,13 @@ def probability_rows(plan: StudyPlan, runner: Runner) -> list[dict[str, Any]]:
         }
         outcomes = runner.run([c for group in cases.values() for c in group], f"round {round_}")
         for (i, s), group in cases.items():
-            for criterion in crit.criteria:
+            for criterion in criteria:
                 if (i, criterion) not in results:
-                    j = judge(group, outcomes, criterion, "max")
-                    known[(i, criterion)][s] = Counts(
-                        count(j.values, j.limit), len(group), j.values, j.limit, j.error
-                    )
+                    known[(i, criterion)][s] = evaluate(group, outcomes, criterion)
     return [
-        _probability_row(
-            plan, points[i], criterion, results[(i, criterion)], known[(i, criterion)]
-        )  # fmt: skip
+        answer(points[i], criterion, results[(i, criterion)], known[(i, criterion)])
         for i in range(len(points))
-        for criterion in crit.criteria
+        for criterion in criteria
     ]
 
 
@@ -263,35 +282,18 @@ def critical_rows(plan: StudyPlan, runner: Runner) -> list[dict[str, Any]]:
     crit = plan.study.critical
     if crit.statistic == PROBABILITY:
         return probability_rows(plan, runner)
-    points = search_points(plan)
     scan = scan_speeds(crit.wind_range, plan.study.grid.get(WIND_KEY, ()))
-    known: dict[tuple[int, str], dict[float, Judgement]] = {
-        (i, c): {} for i in range(len(points)) for c in crit.criteria
-    }
-    results: dict[tuple[int, str], SearchResult] = {}
-    for round_ in range(1, 10_000):
-        needed: set[tuple[int, float]] = set()
-        for (i, criterion), judged in known.items():
-            if (i, criterion) in results:
-                continue
-            step = search_step(scan, crit.tolerance, judged)
-            if isinstance(step, SearchResult):
-                results[(i, criterion)] = step
-            else:
-                needed.update((i, speed) for speed in step)
-        if not needed:
-            break
-        cases = {
-            (i, s): point_cases(plan, search_wind_point(plan, points[i], s))
-            for i, s in sorted(needed)
-        }
-        outcomes = runner.run([c for group in cases.values() for c in group], f"round {round_}")
-        for (i, s), group in cases.items():
-            for criterion in crit.criteria:
-                if (i, criterion) not in results:
-                    known[(i, criterion)][s] = judge(group, outcomes, criterion, crit.statistic)
-    return [
-        _row(plan, points[i], criterion, results[(i, criterion)], known[(i, criterion)])
-        for i in range(len(points))
-        for criterion in crit.criteria
-    ]
+
+    def step(known: Mapping[float, Judgement]) -> dict[float, int] | SearchResult:
+        asked = search_step(scan, crit.tolerance, known)
+        if isinstance(asked, SearchResult):
+            return asked
+        return {speed: plan.study.seeds for speed in asked}
+
+    def evaluate(group: Sequence[Case], outcomes: Mapping[str, Outcome], criterion: str):
+        return judge(group, outcomes, criterion, crit.statistic)
+
+    def answer(point, criterion, result, known):
+        return _row(plan, point, criterion, result, known)
+
+    return _search_rounds(plan, runner, step, evaluate, answer)

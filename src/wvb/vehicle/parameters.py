@@ -42,7 +42,7 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from wvb.errors import ScenarioError
-from wvb.scenario.paths import expand, file_problem
+from wvb.scenario.paths import file_problem, user_path
 
 # name: (unit, lower bound kind) with ">0" positive, ">=0" non-negative
 PARAMETERS: dict[str, tuple[str, str]] = {
@@ -323,14 +323,11 @@ def vehicle_path(name: str) -> Path:
 
     if name in vehicle_names():
         return library_dir() / f"{name}.toml"
-    try:
-        path = expand(name)
-    except ValueError as exc:
-        raise ScenarioError(str(exc)) from None
+    path = user_path(name)
     if path.suffix == ".toml":
-        problem = file_problem(path)
+        problem = file_problem(path, "vehicle file")
         if problem is not None:
-            raise ScenarioError(f"{path}: {problem.replace('file', 'vehicle file', 1)}")
+            raise ScenarioError(f"{path}: {problem}")
         return path.resolve()
     known = ", ".join(vehicle_names())
     raise ScenarioError(f"{name}: unknown vehicle (library: {known}; or a vehicle .toml file)")
