@@ -12,6 +12,8 @@ import importlib
 import threading
 from collections.abc import Sequence
 
+_started: list[threading.Thread] = []
+
 
 def import_in_background(modules: Sequence[str]) -> threading.Thread:
     """Import `modules` in order in a daemon thread, and return it.
@@ -30,4 +32,12 @@ def import_in_background(modules: Sequence[str]) -> threading.Thread:
 
     thread = threading.Thread(target=load, name="wvb-imports", daemon=True)
     thread.start()
+    _started.append(thread)
     return thread
+
+
+def wait_for_imports() -> None:
+    """Wait until every `import_in_background` of this process has ended (before a fork: the
+    child then finds each module whole, and no thread of ours is left behind)."""
+    while _started:
+        _started.pop().join()

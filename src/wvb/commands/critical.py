@@ -48,20 +48,31 @@ def critical_command(
 
 
 def _write_outputs(plan, rows: list[dict], out_dir: Path, stdout: Console, stderr: Console):
-    """critical.json, the plots and the report (their paths); the table of the rows printed."""
+    """critical.json, the plots (of a probability study, the two at once: `wvb.side_by_side`)
+    and the report (their paths); the table of the rows printed."""
+    from wvb.side_by_side import side_by_side
     from wvb.study.plots import write_envelope_plot, write_fragility_plot
     from wvb.study.report import write_critical_report
 
     path = write_json(out_dir / "critical.json", rows)
     keys = list(plan.study.other_axes)
-    plot = write_envelope_plot(
-        rows, keys, plan.base.train.speed_kmh, out_dir / "plots" / "safety_envelope.png"
-    )
-    plots = {"safety_envelope": plot}
+
+    def envelope() -> Path:
+        return write_envelope_plot(
+            rows, keys, plan.base.train.speed_kmh, out_dir / "plots" / "safety_envelope.png"
+        )
+
     if plan.study.critical.statistic == PROBABILITY:
-        plots["fragility"] = write_fragility_plot(rows, keys, out_dir / "plots" / "fragility.png")
+        plot, fragility = side_by_side(
+            envelope,
+            lambda: write_fragility_plot(rows, keys, out_dir / "plots" / "fragility.png"),
+            "the fragility plot",
+        )
+        plots = {"safety_envelope": plot, "fragility": fragility}
         stdout.print(_probability_table(rows, keys))
     else:
+        plot = envelope()
+        plots = {"safety_envelope": plot}
         stdout.print(_table(rows, keys, plan.study.critical.statistic))
     for row in rows:
         if row["bracket"] == "failed":

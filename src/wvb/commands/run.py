@@ -72,12 +72,10 @@ def _run_into(scenario: Scenario, out_dir: Path, stdout: Console, stderr: Consol
         raise failure
     _print_warnings(caught, stderr)
     with reporting(stderr):
-        with stage("writing results.nc"):
-            check_free_space(out_dir, 1.2 * dataset.nbytes / 2 + 2**20, "results.nc")
-            write_results(out_dir / "results.nc", dataset)
         summary = summarize(dataset)
-        with stage("figures and report"):
-            write_figures_and_report(plan, dataset, summary, out_dir)
+        with stage("writing results.nc, the figures and the report"):
+            check_free_space(out_dir, 1.2 * dataset.nbytes / 2 + 2**20, "results.nc")
+            write_outputs(plan, dataset, summary, out_dir)
     summary["run"]["total_s"] = time.perf_counter() - start  # up to here: the last file next
     write_json(out_dir / "summary.json", summary)
     stdout.print(checks_table(summary))
@@ -108,19 +106,38 @@ def _print_warnings(caught: list[warnings.WarningMessage], stderr: Console) -> N
             stderr.print(f"wvb: warning: {w.message}", markup=False)
 
 
-def write_figures_and_report(plan, dataset, summary: dict, out_dir: Path) -> None:
-    """`out_dir/plots/*.png` and `out_dir/report.html` (with the modes of a flexible bridge) of
-    the run of `plan` (`wvb.solve.plan.RunPlan`)."""
-    from wvb.output.plots import write_plots
+FIGURES_HERE = ("deck_displacement", "deck_acceleration", "bridge", "wheel_forces")
+"""The figures that `write_outputs` draws in this process after results.nc, while a forked one
+draws the others: on the reference scenario the two halves take about as long (1.5 s)."""
+
+
+def write_outputs(plan, dataset, summary: dict, out_dir: Path) -> None:
+    """results.nc, `out_dir/plots/*.png` and `out_dir/report.html` (with the modes of a flexible
+    bridge) of the run of `plan` (`wvb.solve.plan.RunPlan`): results.nc and a few figures here
+    while a forked process draws the others (`wvb.side_by_side`), then the report."""
+    from wvb.output.plots import figure_builders, write_plots
     from wvb.output.report import write_report
+    from wvb.output.results import write_results
+    from wvb.side_by_side import side_by_side
 
     modes = None
     if plan.scenario.bridge.model != "rigid":
         from wvb.bridge.api import modes_dataset
 
         modes = modes_dataset(plan.basis, plan.scenario)
-    plots = write_plots(dataset, out_dir / "plots", summary, modes,
-                        plan.scenario.output.figure_format)  # fmt: skip
+    plot_dir, fmt = out_dir / "plots", plan.scenario.output.figure_format
+    names = list(figure_builders(dataset, summary, modes))
+    here = [n for n in names if n in FIGURES_HERE]
+    there = [n for n in names if n not in FIGURES_HERE]
+
+    def results_and_figures() -> dict[str, Path]:
+        write_results(out_dir / "results.nc", dataset)
+        return write_plots(dataset, plot_dir, summary, modes, fmt, here)
+
+    drawn_here, drawn_there = side_by_side(
+        results_and_figures, lambda: write_plots(dataset, plot_dir, summary, modes, fmt, there)
+    )
+    plots = {n: (drawn_here | drawn_there)[n] for n in names}
     write_report(out_dir / "report.html", dataset, summary, plots, modes)
 
 

@@ -70,15 +70,20 @@ def sweep_command(
 
 
 def _write_outputs(plan: StudyPlan, cases: list[Case], outcomes: dict[str, Outcome], out_dir: Path):
-    """sweep.nc, the plots and the report: (their paths, the failed cases' errors by name)."""
+    """sweep.nc and the plots at once (`wvb.side_by_side`), then the report: (their paths, the
+    failed cases' errors by name)."""
     from wvb.files import write_netcdf
+    from wvb.side_by_side import side_by_side
     from wvb.study.dataset import sweep_dataset
     from wvb.study.plots import write_sweep_plots
     from wvb.study.report import write_sweep_report
 
     ds = sweep_dataset(plan, cases, outcomes)
-    nc = write_netcdf(out_dir / "sweep.nc", ds)
-    plots = write_sweep_plots(ds, out_dir / "plots")
+    nc, plots = side_by_side(
+        lambda: write_netcdf(out_dir / "sweep.nc", ds),
+        lambda: write_sweep_plots(ds, out_dir / "plots"),
+        "the plots",
+    )
     errors = {c.name: outcomes[c.name]["error"] for c in cases if "error" in outcomes[c.name]}
     report = write_sweep_report(out_dir / "report.html", plan, ds, errors, plots)
     return nc, report, plots, errors

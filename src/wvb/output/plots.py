@@ -7,6 +7,7 @@ before they are drawn, which keeps every peak and the drawing time short.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Collection
 from pathlib import Path
 from typing import Any
 
@@ -328,26 +329,34 @@ def bridge_figure(ds: xr.Dataset, modes: xr.Dataset) -> Figure:
     return fig
 
 
+def figure_builders(
+    ds: xr.Dataset, summary: dict[str, Any] | None = None, modes: xr.Dataset | None = None
+) -> dict[str, Callable[[], Figure]]:
+    """Every figure of a run by file stem, as a function that draws it (deck figures only for a
+    flexible bridge)."""
+    kinds = {str(k) for k in ds["vehicle_kind"].values}
+    out: dict[str, Callable[[], Figure]] = {}
+    rigid = scenario_data(ds).get("bridge", {}).get("model") == "rigid"
+    if not rigid and ds.sizes.get("monitor", 0):
+        out["deck_displacement"] = lambda: deck_figure(ds, "deck_disp")
+        out["deck_acceleration"] = lambda: deck_figure(ds, "deck_accel")
+    if not rigid and "envelope_disp" in ds:
+        out["deck_envelope"] = lambda: envelope_figure(ds)
+    if kinds - set(NO_BODY):
+        out["body_acceleration"] = lambda: body_figure(ds, summary)
+        out["body_spectrum"] = lambda: spectrum_figure(ds)
+    out["wheel_forces"] = lambda: wheel_force_figure(ds, summary)
+    if modes is not None and modes.sizes.get("mode", 0):
+        out["bridge"] = lambda: bridge_figure(ds, modes)
+        out["mode_shapes"] = lambda: mode_figure(modes)
+    return out
+
+
 def figures(
     ds: xr.Dataset, summary: dict[str, Any] | None = None, modes: xr.Dataset | None = None
 ) -> dict[str, Figure]:
-    """Every figure of a run, by file stem (deck figures only for a flexible bridge)."""
-    kinds = {str(k) for k in ds["vehicle_kind"].values}
-    out: dict[str, Figure] = {}
-    rigid = scenario_data(ds).get("bridge", {}).get("model") == "rigid"
-    if not rigid and ds.sizes.get("monitor", 0):
-        out["deck_displacement"] = deck_figure(ds, "deck_disp")
-        out["deck_acceleration"] = deck_figure(ds, "deck_accel")
-    if not rigid and "envelope_disp" in ds:
-        out["deck_envelope"] = envelope_figure(ds)
-    if kinds - set(NO_BODY):
-        out["body_acceleration"] = body_figure(ds, summary)
-        out["body_spectrum"] = spectrum_figure(ds)
-    out["wheel_forces"] = wheel_force_figure(ds, summary)
-    if modes is not None and modes.sizes.get("mode", 0):
-        out["bridge"] = bridge_figure(ds, modes)
-        out["mode_shapes"] = mode_figure(modes)
-    return out
+    """Every figure of a run, by file stem (`figure_builders`)."""
+    return {name: build() for name, build in figure_builders(ds, summary, modes).items()}
 
 
 def write_plots(
@@ -356,11 +365,16 @@ def write_plots(
     summary: dict[str, Any] | None = None,
     modes: xr.Dataset | None = None,
     figure_format: str = "png",
+    names: Collection[str] | None = None,
 ) -> dict[str, Path]:
-    """Write every figure of a run as `out_dir/<name>.png` (atomically), and as
-    `<name>.svg` or `.pdf` too when `figure_format` asks; returns the PNG paths (the report's)."""
+    """Write every figure of a run (or those of `names` among them) as `out_dir/<name>.png`
+    (atomically), and as `<name>.svg` or `.pdf` too when `figure_format` asks; returns the PNG
+    paths (the report's) in the order of `figure_builders`."""
     paths = {}
-    for name, fig in figures(ds, summary, modes).items():
+    for name, build in figure_builders(ds, summary, modes).items():
+        if names is not None and name not in names:
+            continue
+        fig = build()
         for fmt in dict.fromkeys(("png", figure_format)):
             path = Path(out_dir) / f"{name}.{fmt}"
             atomic_write(path, lambda tmp, fig=fig, fmt=fmt: fig.savefig(tmp, format=fmt, dpi=110))
