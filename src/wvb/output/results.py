@@ -299,6 +299,7 @@ def deck_envelope(basis, monitors, modal_q, modal_a, time, mask) -> xr.Dataset:
     point while the train is on the bridge (`mask`), with the instant of each (from every
     solver step, in blocks of `ENVELOPE_CHUNK` samples)."""
     from wvb.bridge import sample_spine
+    from wvb.output.envelope_kernel import raise_envelope
 
     x = np.unique(np.concatenate([basis.node_x, np.asarray(monitors, dtype=float)]))
     shapes = sample_spine(basis, x).reshape(basis.n_mode, -1)  # (n_mode, n_x * 3)
@@ -307,13 +308,9 @@ def deck_envelope(basis, monitors, modal_q, modal_a, time, mask) -> xr.Dataset:
         best = np.zeros(shapes.shape[1])
         when = np.zeros(shapes.shape[1])
         for k0 in range(0, history.shape[0], ENVELOPE_CHUNK):
-            # (point, time): the search runs along contiguous rows
-            block = np.abs(shapes.T @ history[k0 : k0 + ENVELOPE_CHUNK].T)
-            block[:, ~mask[k0 : k0 + ENVELOPE_CHUNK]] = 0.0
-            i = block.argmax(axis=1)
-            value = block[np.arange(block.shape[0]), i]
-            better = value > best
-            best[better], when[better] = value[better], time[k0 + i[better]]
+            k1 = k0 + ENVELOPE_CHUNK  # (point, time): the search runs along contiguous rows
+            block = shapes.T @ history[k0:k1].T
+            raise_envelope(block, mask[k0:k1], time[k0:k1], best, when)
         parts[name] = (best.reshape(x.size, 3), when.reshape(x.size, 3))
     dims, line = ("deck_x", "component"), ("deck_x",)
     disp, accel = parts["disp"], parts["accel"]

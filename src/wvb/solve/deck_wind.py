@@ -55,17 +55,24 @@ def deck_quadrature(basis: ModalBasis, station_x: Array) -> DeckQuadrature:
 
 def projection(quad: DeckQuadrature) -> Array:
     """W (n_mode, n_s, 3): modal force of mode r = sum over stations s and components c of
-    W[r, s, c] f[s, c], for station loads f (n_s, 3) per unit length, linear between stations."""
-    return np.einsum("p,rpc,ps->rsc", quad.weight, quad.shape, quad.hat)
+    W[r, s, c] f[s, c], for station loads f (n_s, 3) per unit length, linear between stations.
+
+    W[r, s, c] = sum over points p of weight_p shape[r, p, c] hat[p, s] (one matrix product per
+    mode)."""
+    weighted = quad.shape * quad.weight[None, :, None]  # (n_mode, n_pt, 3)
+    return np.ascontiguousarray((weighted.transpose(0, 2, 1) @ quad.hat).transpose(0, 2, 1))
 
 
 def modal_loads(W: Array, forces: Array) -> Array:
     """[N sqrt(kg)^-1 ...] Modal forces (n_t, n_mode) of station loads (n_t, n_s, 3)."""
-    return np.einsum("rsc,tsc->tr", W, forces)
+    return forces.reshape(forces.shape[0], -1) @ W.reshape(W.shape[0], -1).T
 
 
 def modal_matrix(quad: DeckQuadrature, per_length: Array) -> Array:
     """integral of phi^T A phi dx (n_mode, n_mode) for a per-length matrix A (3, 3) on
-    (lateral, vertical, torsion)."""
+    (lateral, vertical, torsion): sum over points p and components c, d of weight_p
+    phi[r, p, c] A[c, d] phi[s, p, d]."""
     phi = quad.shape  # (n_mode, n_pt, 3)
-    return np.einsum("p,rpc,cd,spd->rs", quad.weight, phi, per_length, phi)
+    left = (phi * quad.weight[None, :, None]).reshape(phi.shape[0], -1)
+    right = (phi @ np.asarray(per_length).T).reshape(phi.shape[0], -1)  # A phi at every point
+    return left @ right.T
