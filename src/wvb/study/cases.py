@@ -94,6 +94,37 @@ def equal_groups(cases: Sequence[Case]) -> list[list[Case]]:
     return list(groups.values())
 
 
+def wind_share_key(scenario: Scenario) -> str:
+    """What decides a case's wind record apart from its trains: the wind and bridge sections and
+    the seed. Cases equal in these share one record (`wvb.solve.plan.RunPlan.wind_field`: the
+    longest serves the others)."""
+    parts = [scenario.wind.model_dump(mode="json"), scenario.bridge.model_dump(mode="json"),
+             scenario.seed]  # fmt: skip
+    return json.dumps(parts, sort_keys=True)
+
+
+def worker_lanes(scenarios: Sequence[Scenario], n_workers: int) -> list[tuple[int, int]]:
+    """An order of running the scenarios on `n_workers` workers: (scenario index, worker), in
+    the order each worker is to run its own.
+
+    Scenarios that share a wind record (`wind_share_key`) run one after another on one worker,
+    the slowest train first (the longest record, which then serves the faster trains), so the
+    record is simulated once; the sets of them are dealt out in their order of first appearance
+    to the worker with the fewest scenarios so far.
+    """
+    sets: dict[str, list[int]] = {}
+    for i, scenario in enumerate(scenarios):
+        sets.setdefault(wind_share_key(scenario), []).append(i)
+    load = [0] * max(n_workers, 1)
+    lanes: list[list[int]] = [[] for _ in load]
+    for members in sets.values():
+        members.sort(key=lambda i: min(t.speed_kmh for t in scenarios[i].all_trains))
+        worker = load.index(min(load))
+        lanes[worker].extend(members)
+        load[worker] += len(members)
+    return [(i, w) for w, lane in enumerate(lanes) for i in lane]
+
+
 def point_label(point: Point) -> str:
     """A grid point as 'key=value,key=value' (empty for the single point of an empty grid)."""
     return ",".join(f"{k}={format_value(v)}" for k, v in point)

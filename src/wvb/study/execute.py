@@ -29,7 +29,7 @@ from rich.progress import (
 from wvb.background import import_in_background
 from wvb.errors import OverturnedError, ScenarioError, SimulationError, WvbError
 from wvb.scenario import Scenario
-from wvb.study.cases import Case, equal_groups
+from wvb.study.cases import Case, equal_groups, worker_lanes
 from wvb.study.store import CaseStore
 
 if TYPE_CHECKING:
@@ -201,6 +201,9 @@ def run_cases(
     every case of a group as the group ends (each with its own scenario); returns the outcomes by
     name.
 
+    On several workers, the groups that share a wind record go to one worker, in the order of
+    `worker_lanes` (a preference: an idle worker may still take a case from a busy one).
+
     A worker that dies (the case crashed it, or it was lost) makes the case
     failed, kind 'worker'; the other cases go on. `on_done(case, outcome)` is called after each
     is stored.
@@ -209,8 +212,18 @@ def run_cases(
 
     if not groups:
         return {}
-    futures = {client.submit(function, group[0].scenario, pure=False): group
-               for group in groups}  # fmt: skip
+    futures = {}
+    workers = list(client.scheduler_info().get("workers", {}))
+    if len(workers) > 1:  # cases sharing a wind record one after another on one worker
+        order = worker_lanes([group[0].scenario for group in groups], len(workers))
+        for rank, (i, lane) in enumerate(order):
+            future = client.submit(function, groups[i][0].scenario, pure=False,
+                                   workers=[workers[lane]], allow_other_workers=True,
+                                   priority=-rank)  # fmt: skip
+            futures[future] = groups[i]
+    else:
+        for group in groups:
+            futures[client.submit(function, group[0].scenario, pure=False)] = group
     outcomes: dict[str, Outcome] = {}
     for future in as_completed(futures, loop=client.loop):
         group = futures.pop(future)

@@ -67,3 +67,49 @@ def test_a_finished_runner_closes_its_cluster_and_runs_no_more_cases(tmp_path):
             runner._client_now()
     assert runner._closing is not None and not runner._closing.is_alive()
     assert client.status == "closed"
+
+
+def _scenarios():
+    import wvb
+
+    grid = [(u, v, s) for u in (10.0, 20.0, 30.0) for v in (120.0, 90.0) for s in (1, 2)]
+    keys = [{"wind.mean_speed": u, "train.speed_kmh": v, "seed": s} for u, v, s in grid]
+    return grid, [wvb.load_scenario("hongyancun-ice3-paper", k) for k in keys]
+
+
+def test_cases_sharing_a_wind_record_run_on_one_worker_the_slowest_train_first():
+    from wvb.study.cases import worker_lanes
+
+    grid, scenarios = _scenarios()
+    order = worker_lanes(scenarios, 2)
+    assert sorted(i for i, _ in order) == list(range(len(grid)))
+    by_worker = {w: [grid[i] for i, lane in order if lane == w] for w in (0, 1)}
+    assert [len(cases) for cases in by_worker.values()] == [6, 6]
+    for cases in by_worker.values():
+        for k in range(0, 6, 2):  # each record's two trains one after the other, 90 km/h first
+            (u1, v1, s1), (u2, v2, s2) = cases[k], cases[k + 1]
+            assert (u1, s1) == (u2, s2) and (v1, v2) == (90.0, 120.0)
+    records = [{(u, s) for u, _, s in cases} for cases in by_worker.values()]
+    assert not records[0] & records[1]
+
+
+def _where(scenario) -> dict:
+    import time
+
+    return {"summary": {"pid": os.getpid(), "at": time.time()}, "warnings": []}
+
+
+def test_a_local_cluster_of_two_runs_each_wind_record_on_one_worker_in_lane_order(tmp_path):
+    from wvb.study.cases import Case
+    from wvb.study.execute import run_cases
+    from wvb.study.store import CaseStore
+
+    grid, scenarios = _scenarios()
+    groups = [[Case(f"case{i}", (), s, scenarios[i])] for i, (_, _, s) in enumerate(grid)]
+    with dask_client(None, 2) as client:
+        outcomes = run_cases(groups, CaseStore(tmp_path / "cases"), client, function=_where)
+    ran = {grid[int(name[4:])]: outcome["summary"] for name, outcome in outcomes.items()}
+    for u in (10.0, 20.0, 30.0):
+        for s in (1, 2):
+            slow, fast = ran[(u, 90.0, s)], ran[(u, 120.0, s)]
+            assert slow["pid"] == fast["pid"] and slow["at"] < fast["at"]
