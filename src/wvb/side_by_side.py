@@ -80,6 +80,10 @@ def side_by_side(
 def _child(there: Callable[[], Second], fd: int, what: str) -> None:
     """Run `there` in the forked child, send (ok, value or exception) through `fd`, and end the
     process without running the parent's exit handlers."""
+    # the process's own streams, not a progress display's proxies of them: those take a lock
+    # that another thread of the parent may have held at the fork
+    if sys.__stdout__ is not None and sys.__stderr__ is not None:
+        sys.stdout, sys.stderr = sys.__stdout__, sys.__stderr__
     try:
         try:
             outcome: tuple[bool, object] = (True, there())

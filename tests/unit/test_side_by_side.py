@@ -82,3 +82,27 @@ def test_without_fork_the_parts_run_here_one_after_the_other(monkeypatch):
     )
     assert here == there == os.getpid()
     assert order == ["here", "there"]
+
+
+class _Unusable:
+    """A stand-in for a progress display's proxy of a stream (its lock held by another thread)."""
+
+    def write(self, text: str) -> int:
+        raise RuntimeError("the proxy was used")
+
+    def flush(self) -> None:
+        pass
+
+
+@forks
+def test_the_child_writes_to_the_process_streams_not_to_the_parents_proxies(monkeypatch):
+    import sys
+
+    monkeypatch.setattr(sys, "stderr", _Unusable())
+    monkeypatch.setattr(sys, "stdout", _Unusable())
+
+    def chatty() -> str:
+        print("a library's warning", file=sys.stderr)
+        return "drawn"
+
+    assert sbs.side_by_side(lambda: "written", chatty) == ("written", "drawn")
