@@ -38,6 +38,6 @@ def import_in_background(modules: Sequence[str]) -> threading.Thread:
 
 def wait_for_imports() -> None:
     """Wait until every `import_in_background` of this process has ended (before a fork: the
-    child then finds each module whole, and no thread of ours is left behind)."""
+    child then finds each module whole)."""
     while _started:
         _started.pop().join()

@@ -106,3 +106,33 @@ def test_the_child_writes_to_the_process_streams_not_to_the_parents_proxies(monk
         return "drawn"
 
     assert sbs.side_by_side(lambda: "written", chatty) == ("written", "drawn")
+
+
+class _Stubborn(Exception):
+    """An exception whose constructor takes arguments of its own: it does not unpickle."""
+
+    def __init__(self, message: str, step: int) -> None:
+        super().__init__(message)
+        self.step = step
+
+
+@forks
+def test_an_error_that_does_not_unpickle_arrives_with_its_type_and_message():
+    def fail() -> None:
+        raise _Stubborn("diverged", 12)
+
+    # where a library registers a reducer for every exception (tblib, with Dask) it comes back
+    # as itself; else as a RuntimeError with its type and message
+    with pytest.raises((RuntimeError, _Stubborn), match="diverged") as info:
+        sbs.side_by_side(lambda: 1, fail, "the plots")
+    assert isinstance(info.value, _Stubborn) or str(info.value) == "_Stubborn: diverged"
+    assert any("in the process writing the plots" in note for note in info.value.__notes__)
+
+
+@forks
+def test_a_failed_fork_runs_the_parts_one_after_the_other(monkeypatch):
+    def no_fork() -> int:
+        raise OSError(12, "Cannot allocate memory")
+
+    monkeypatch.setattr(os, "fork", no_fork)
+    assert sbs.side_by_side(os.getpid, os.getpid) == (os.getpid(), os.getpid())

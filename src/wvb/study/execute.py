@@ -12,6 +12,7 @@ import functools
 import logging
 import threading
 import warnings
+from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import ExitStack, contextmanager
 from typing import TYPE_CHECKING, Any
@@ -201,10 +202,8 @@ def run_cases(
     every case of a group as the group ends (each with its own scenario); returns the outcomes by
     name.
 
-    On several workers, the groups that share a wind record go to one worker, in the order of
-    `worker_lanes` (a preference: an idle worker may still take a case from a busy one).
-
-    A worker that dies (the case crashed it, or it was lost) makes the case
+    On several workers the groups that share a wind record go to one worker, one after another
+    (`LaneFeeder`). A worker that dies (the case crashed it, or it was lost) makes the case
     failed, kind 'worker'; the other cases go on. `on_done(case, outcome)` is called after each
     is stored.
     """
@@ -212,21 +211,11 @@ def run_cases(
 
     if not groups:
         return {}
-    futures = {}
-    workers = list(client.scheduler_info().get("workers", {}))
-    if len(workers) > 1:  # cases sharing a wind record one after another on one worker
-        order = worker_lanes([group[0].scenario for group in groups], len(workers))
-        for rank, (i, lane) in enumerate(order):
-            future = client.submit(function, groups[i][0].scenario, pure=False,
-                                   workers=[workers[lane]], allow_other_workers=True,
-                                   priority=-rank)  # fmt: skip
-            futures[future] = groups[i]
-    else:
-        for group in groups:
-            futures[client.submit(function, group[0].scenario, pure=False)] = group
+    done = as_completed(loop=client.loop)
+    feeder = LaneFeeder(client, [group[0].scenario for group in groups], function, done.add)
     outcomes: dict[str, Outcome] = {}
-    for future in as_completed(futures, loop=client.loop):
-        group = futures.pop(future)
+    for future in done:
+        group = groups[feeder.finished(future)]
         try:
             outcome = future.result()
         except Exception as exc:  # the worker, not the case, failed
@@ -237,6 +226,73 @@ def run_cases(
             outcomes[case.name] = outcome
             on_done(case, outcome)
     return outcomes
+
+
+class LaneFeeder:
+    """Hands a study's scenarios to Dask: on several workers, each worker's lane of
+    `worker_lanes` in order, a few at a time; otherwise all at once.
+
+    A worker holds at most its threads and one more of its lane's cases (the one ready to start
+    when a case ends): so a case that kills its worker takes with it only those, as Dask's own
+    queue would, not the whole lane. A worker whose lane is done takes the last case of the
+    longest other lane. The placement is a preference (Dask may move a case to a worker that
+    would otherwise idle); a worker lost and restarted under a new address gets its lane all the
+    same, by its position.
+
+    Parameters
+    ----------
+    client : Client
+    scenarios : sequence of Scenario
+        What each future runs: `function(scenarios[i])`.
+    function : callable
+    add : callable
+        Called with each new future (`distributed.as_completed.add`).
+    """
+
+    def __init__(self, client: Client, scenarios: Sequence[Scenario], function: CaseFunction,
+                 add: Callable[[Any], None]) -> None:  # fmt: skip
+        self.client, self.scenarios, self.function, self.add = client, scenarios, function, add
+        self.index: dict[Any, tuple[int, int]] = {}  # future -> (scenario index, lane)
+        self.rank = 0
+        threads = list(client.nthreads().values())
+        if len(threads) < 2:  # one worker, or none yet: Dask's queue orders them
+            self.lanes: list[deque[int]] = []
+            for i in range(len(scenarios)):
+                self._submit(i, -1)
+            return
+        self.lanes = [deque() for _ in threads]
+        for i, lane in worker_lanes(scenarios, len(threads)):
+            self.lanes[lane].append(i)
+        for lane, n in enumerate(threads):
+            for _ in range(n + 1):
+                self._next(lane)
+
+    def finished(self, future: Any) -> int:
+        """The scenario index of a finished future; the next of its lane is submitted."""
+        i, lane = self.index.pop(future)
+        if lane >= 0:
+            self._next(lane)
+        return i
+
+    def _next(self, lane: int) -> None:
+        source = lane if self.lanes[lane] else max(range(len(self.lanes)),
+                                                  key=lambda k: len(self.lanes[k]))  # fmt: skip
+        if self.lanes[source]:
+            i = self.lanes[source].popleft() if source == lane else self.lanes[source].pop()
+            self._submit(i, lane)
+
+    def _submit(self, i: int, lane: int) -> None:
+        where = {}
+        if lane >= 0:
+            addresses = list(self.client.nthreads())
+            if addresses:
+                where = {"workers": [addresses[lane % len(addresses)]],
+                         "allow_other_workers": True}  # fmt: skip
+        self.rank += 1  # a worker starts its cases in the order they were handed out
+        future = self.client.submit(self.function, self.scenarios[i], pure=False,
+                                    priority=-self.rank, **where)  # fmt: skip
+        self.index[future] = (i, lane)
+        self.add(future)
 
 
 class Runner:

@@ -96,7 +96,9 @@ def test_cases_sharing_a_wind_record_run_on_one_worker_the_slowest_train_first()
 def _where(scenario) -> dict:
     import time
 
-    return {"summary": {"pid": os.getpid(), "at": time.time()}, "warnings": []}
+    at = time.time()
+    time.sleep(0.2)  # long beside Dask's and the client's latencies
+    return {"summary": {"pid": os.getpid(), "at": at}, "warnings": []}
 
 
 def test_a_local_cluster_of_two_runs_each_wind_record_on_one_worker_in_lane_order(tmp_path):
@@ -109,7 +111,54 @@ def test_a_local_cluster_of_two_runs_each_wind_record_on_one_worker_in_lane_orde
     with dask_client(None, 2) as client:
         outcomes = run_cases(groups, CaseStore(tmp_path / "cases"), client, function=_where)
     ran = {grid[int(name[4:])]: outcome["summary"] for name, outcome in outcomes.items()}
+    together = 0
     for u in (10.0, 20.0, 30.0):
         for s in (1, 2):
             slow, fast = ran[(u, 90.0, s)], ran[(u, 120.0, s)]
-            assert slow["pid"] == fast["pid"] and slow["at"] < fast["at"]
+            if slow["pid"] == fast["pid"]:
+                together += 1
+                assert slow["at"] < fast["at"]
+    # the lanes end within a case of each other: at most one case is taken by the other worker
+    assert together >= 5
+
+
+class _FakeClient:
+    """Records what is submitted where (no Dask)."""
+
+    def __init__(self, threads: dict[str, int]) -> None:
+        self.threads, self.submitted = threads, []
+
+    def nthreads(self) -> dict[str, int]:
+        return self.threads
+
+    def submit(self, function, scenario, pure=True, priority=0, **where):
+        future = object()
+        self.submitted.append((future, scenario, where.get("workers")))
+        return future
+
+
+def test_the_feeder_keeps_one_case_ready_per_worker_and_a_drained_worker_takes_the_last_case():
+    from wvb.study.execute import LaneFeeder
+
+    grid, scenarios = _scenarios()
+    client = _FakeClient({"tcp://a": 1, "tcp://b": 1})
+    feeder = LaneFeeder(client, scenarios, _where, lambda future: None)
+    assert [w for _, _, w in client.submitted] == [["tcp://a"]] * 2 + [["tcp://b"]] * 2
+    first = client.submitted[0][0]
+    feeder.finished(first)  # worker a's next case of its lane
+    assert client.submitted[-1][2] == ["tcp://a"] and len(client.submitted) == 5
+    while len(feeder.lanes[0]):  # drain lane a: then it takes from lane b's end
+        feeder._next(0)
+    tail = feeder.lanes[1][-1]
+    feeder._next(0)
+    assert client.submitted[-1][1] is scenarios[tail] and client.submitted[-1][2] == ["tcp://a"]
+
+
+def test_on_one_worker_every_case_is_submitted_at_once_without_a_placement():
+    from wvb.study.execute import LaneFeeder
+
+    _, scenarios = _scenarios()
+    client = _FakeClient({"tcp://a": 1})
+    LaneFeeder(client, scenarios, _where, lambda future: None)
+    assert [s for _, s, _ in client.submitted] == list(scenarios)
+    assert all(w is None for _, _, w in client.submitted)
