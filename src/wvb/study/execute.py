@@ -263,9 +263,10 @@ class LaneFeeder:
         self.lanes = [deque() for _ in threads]
         for i, lane in worker_lanes(scenarios, len(threads)):
             self.lanes[lane].append(i)
-        for lane, n in enumerate(threads):
-            for _ in range(n + 1):
-                self._next(lane)
+        for round_ in range(max(threads) + 1):  # one case a worker at a time: a worker without
+            for lane, n in enumerate(threads):  # a lane of its own takes one before any second
+                if round_ <= n:
+                    self._next(lane)
 
     def finished(self, future: Any) -> int:
         """The scenario index of a finished future; the next of its lane is submitted."""

@@ -143,7 +143,7 @@ def test_the_feeder_keeps_one_case_ready_per_worker_and_a_drained_worker_takes_t
     grid, scenarios = _scenarios()
     client = _FakeClient({"tcp://a": 1, "tcp://b": 1})
     feeder = LaneFeeder(client, scenarios, _where, lambda future: None)
-    assert [w for _, _, w in client.submitted] == [["tcp://a"]] * 2 + [["tcp://b"]] * 2
+    assert [w for _, _, w in client.submitted] == [["tcp://a"], ["tcp://b"]] * 2
     first = client.submitted[0][0]
     feeder.finished(first)  # worker a's next case of its lane
     assert client.submitted[-1][2] == ["tcp://a"] and len(client.submitted) == 5
@@ -162,3 +162,13 @@ def test_on_one_worker_every_case_is_submitted_at_once_without_a_placement():
     LaneFeeder(client, scenarios, _where, lambda future: None)
     assert [s for _, s, _ in client.submitted] == list(scenarios)
     assert all(w is None for _, _, w in client.submitted)
+
+
+def test_a_worker_without_a_lane_of_its_own_takes_a_case_before_any_second_is_handed_out():
+    from wvb.study.execute import LaneFeeder
+
+    _, scenarios = _scenarios()
+    pair = [scenarios[0], scenarios[2]]  # one wind record, two trains
+    client = _FakeClient({"tcp://a": 1, "tcp://b": 1})
+    LaneFeeder(client, pair, _where, lambda future: None)
+    assert sorted(w[0] for _, _, w in client.submitted) == ["tcp://a", "tcp://b"]
