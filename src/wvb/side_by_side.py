@@ -85,7 +85,7 @@ def side_by_side(
         except RuntimeError:  # the child's failure too: the first error is the one raised
             pass
         raise
-    return first, _outcome(_collect(pid, read_end, what), what)
+    return first, _outcome(_collect(pid, read_end, what))
 
 
 def _child(there: Callable[[], Second], fd: int, what: str) -> None:
@@ -153,7 +153,7 @@ def _collect(pid: int, fd: int, what: str) -> bytes:
     return payload
 
 
-def _outcome(payload: bytes, what: str):
+def _outcome(payload: bytes):
     """The child's return value, or its exception raised here."""
     ok, value = pickle.loads(payload)
     if ok:

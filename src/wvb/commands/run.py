@@ -137,7 +137,8 @@ def write_outputs(plan, dataset, summary: dict, out_dir: Path) -> None:
     drawn_here, drawn_there = side_by_side(
         results_and_figures, lambda: write_plots(dataset, plot_dir, summary, modes, fmt, there)
     )
-    plots = {n: (drawn_here | drawn_there)[n] for n in names}
+    drawn = drawn_here | drawn_there
+    plots = {n: drawn[n] for n in names}  # the report's order
     write_report(out_dir / "report.html", dataset, summary, plots, modes)
 
 
